@@ -1,0 +1,315 @@
+"""Benchmarks of fuzzyslide against its peers, measured side by side in one run.
+
+The paper's 121-rule Table 1 system is built in fuzzyslide, scikit-fuzzy
+(``skfuzzy.control``), pyfuzzylite and simpful.  Every measurement is repeated and
+interleaved across libraries (round 1: every library, round 2: every library, ...);
+the table reports medians and the ratio of each peer's figure to fuzzyslide's.
+
+    python benchmarks/run.py            # full run (a few minutes)
+    python benchmarks/run.py --quick    # reduced, under a minute
+    python benchmarks/run.py --quick --dry-run   # every code path, tiny sizes (used by the tests)
+    python benchmarks/run.py --json results.json
+
+The process pins itself to one CPU core (Linux) so that migrations between cores do
+not add noise to the microsecond figures; ``--no-pin`` turns that off.
+
+Sections of the lookup, controller-in-the-loop and Monte-Carlo benchmarks arrive with
+the lookup-table and DDMR features; the table says so where they are missing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from fuzzyslide.paper import PAPER_TERMS, paper_system
+
+SKFUZZY_UNIVERSE = 401
+"""scikit-fuzzy universe: the coarsest that agrees with the exact centroid to 1e-4 (checked in the run)."""
+PEER_RESOLUTION = 1000
+"""pyfuzzylite's and simpful's default integration resolution."""
+
+
+@dataclass
+class Measurement:
+    """Repeated timings of one thing in one library."""
+
+    seconds: list[float] = field(default_factory=list)
+    note: str = ""
+
+    @property
+    def median(self) -> float:
+        return statistics.median(self.seconds) if self.seconds else float("nan")
+
+
+@dataclass
+class Library:
+    """How to build the system and evaluate it in one library."""
+
+    name: str
+    build: Callable[[], Any]
+    scalar: Callable[[Any, float, float], float]
+    batch: Callable[[Any, np.ndarray], np.ndarray] | None
+    """Vectorized path, or None if the library has only a per-point loop."""
+    system: Any = None
+
+
+def _fuzzyslide(integration: str) -> Library:
+    def build() -> Any:
+        return paper_system(integration=integration)
+
+    def scalar(system: Any, s: float, ds: float) -> float:
+        return float(system.evaluate({"s": s, "ds": ds})["u"])
+
+    def batch(system: Any, points: np.ndarray) -> np.ndarray:
+        return np.asarray(system.evaluate(points)["u"])
+
+    return Library(f"fuzzyslide ({integration})", build, scalar, batch)
+
+
+def _pyfuzzylite() -> Library:
+    import fuzzylite as fl
+
+    rules = [str(r) for r in paper_system().rules]
+    peaks = np.linspace(-1.0, 1.0, len(PAPER_TERMS))
+
+    def terms() -> list[Any]:
+        return [fl.Triangle(n, p - 0.2, p, p + 0.2) for n, p in zip(PAPER_TERMS, peaks, strict=True)]
+
+    def build() -> Any:
+        return fl.Engine(
+            name="hdfsmc",
+            input_variables=[
+                fl.InputVariable(name=n, minimum=-1.0, maximum=1.0, lock_range=True, terms=terms()) for n in ("s", "ds")
+            ],
+            output_variables=[
+                fl.OutputVariable(
+                    name="u", minimum=-1.0, maximum=1.0, lock_range=False, lock_previous=False,
+                    default_value=fl.nan, aggregation=fl.Maximum(), defuzzifier=fl.Centroid(PEER_RESOLUTION),
+                    terms=terms(),
+                )
+            ],
+            rule_blocks=[
+                fl.RuleBlock(
+                    name="rules", conjunction=fl.Minimum(), disjunction=fl.Maximum(), implication=fl.Minimum(),
+                    activation=fl.General(), rules=[fl.Rule.create(r) for r in rules],
+                )
+            ],
+        )  # fmt: skip
+
+    def scalar(engine: Any, s: float, ds: float) -> float:
+        engine.input_variable("s").value = s
+        engine.input_variable("ds").value = ds
+        engine.process()
+        return float(np.asarray(engine.output_variable("u").value).reshape(-1)[0])
+
+    def batch(engine: Any, points: np.ndarray) -> np.ndarray:
+        engine.input_variable("s").value = points[:, 0]
+        engine.input_variable("ds").value = points[:, 1]
+        engine.process()
+        return np.asarray(engine.output_variable("u").value, dtype=float)
+
+    return Library("pyfuzzylite (centroid 1000)", build, scalar, batch)
+
+
+def _skfuzzy() -> Library:
+    import skfuzzy.control as ctrl
+
+    from fuzzyslide.skfuzzy_interop import to_skfuzzy
+
+    template = paper_system()
+
+    def build() -> Any:
+        return ctrl.ControlSystemSimulation(to_skfuzzy(template, samples=SKFUZZY_UNIVERSE))
+
+    def scalar(simulation: Any, s: float, ds: float) -> float:
+        simulation.input["s"] = s
+        simulation.input["ds"] = ds
+        simulation.compute()
+        return float(simulation.output["u"])
+
+    def batch(simulation: Any, points: np.ndarray) -> np.ndarray:
+        simulation.input["s"] = points[:, 0]
+        simulation.input["ds"] = points[:, 1]
+        simulation.compute()
+        return np.asarray(simulation.output["u"], dtype=float)
+
+    return Library(f"scikit-fuzzy (universe {SKFUZZY_UNIVERSE})", build, scalar, batch)
+
+
+def _simpful() -> Library:
+    import simpful as sf
+
+    rules = [
+        f"IF (s IS {r.antecedent.operands[0].term}) AND (ds IS {r.antecedent.operands[1].term}) "  # type: ignore[union-attr]
+        f"THEN (u IS {r.consequents[0].term})"
+        for r in paper_system().rules
+    ]
+    peaks = np.linspace(-1.0, 1.0, len(PAPER_TERMS))
+
+    def variable() -> Any:
+        sets = [
+            sf.FuzzySet(function=sf.Triangular_MF(p - 0.2, p, p + 0.2), term=n)
+            for n, p in zip(PAPER_TERMS, peaks, strict=True)
+        ]
+        return sf.LinguisticVariable(sets, universe_of_discourse=[-1.0, 1.0])
+
+    def build() -> Any:
+        system = sf.FuzzySystem(show_banner=False, verbose=False)
+        for name in ("s", "ds", "u"):
+            system.add_linguistic_variable(name, variable(), verbose=False)
+        system.add_rules(rules, verbose=False)
+        return system
+
+    def scalar(system: Any, s: float, ds: float) -> float:
+        system.set_variable("s", s, verbose=False)
+        system.set_variable("ds", ds, verbose=False)
+        return float(system.Mamdani_inference(["u"], subdivisions=PEER_RESOLUTION)["u"])
+
+    return Library("simpful (1000 subdivisions)", build, scalar, None)
+
+
+def _loop(lib: Library, points: np.ndarray, budget: float) -> tuple[np.ndarray, float, int]:
+    """Per-point loop, stopped after ``budget`` seconds: values of the points done, s/point, count."""
+    values = []
+    start = time.perf_counter()
+    for s, ds in points:
+        values.append(lib.scalar(lib.system, float(s), float(ds)))
+        if time.perf_counter() - start > budget:
+            break
+    elapsed = time.perf_counter() - start
+    return np.array(values), elapsed / len(values), len(values)
+
+
+def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
+    if pin and hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    warnings.filterwarnings("ignore")
+    repeats = 1 if dry_run else (3 if quick else 5)
+    grid_n = 5 if dry_run else 101
+    random_n = 20 if dry_run else (20_000 if quick else 100_000)
+    scalar_calls = 3 if dry_run else (300 if quick else 2000)
+    slow_budget = 0.05 if dry_run else (1.0 if quick else 4.0)
+
+    libraries = [_fuzzyslide("exact"), _fuzzyslide("midpoint:1000"), _pyfuzzylite(), _skfuzzy(), _simpful()]
+    rng = np.random.default_rng(0)
+    axis = np.linspace(-1.0, 1.0, grid_n)
+    grid = np.stack([g.reshape(-1) for g in np.meshgrid(axis, axis, indexing="ij")], axis=1)
+    random_points = rng.uniform(-1.0, 1.0, size=(random_n, 2))
+    scalar_points = rng.uniform(-1.0, 1.0, size=(scalar_calls, 2))
+
+    results: dict[str, dict[str, Measurement]] = {lib.name: {} for lib in libraries}
+    outputs: dict[str, np.ndarray] = {}
+    total = repeats * len(libraries)
+    for r in range(repeats):
+        for k, lib in enumerate(libraries):
+            done = r * len(libraries) + k + 1
+            print(
+                f"\r  round {r + 1}/{repeats}: {lib.name:<34} [{done}/{total}]",
+                end="",
+                file=sys.stderr,
+                flush=True,
+            )
+            row = results[lib.name]
+            start = time.perf_counter()
+            lib.system = lib.build()
+            row.setdefault("build", Measurement()).seconds.append(time.perf_counter() - start)
+            fast = lib.name.startswith(("fuzzyslide", "pyfuzzylite"))
+            calls = scalar_points if fast else scalar_points[: max(3, scalar_calls // 20)]
+            _, per_call, count = _loop(lib, calls, budget=slow_budget if not fast else 1e9)
+            row.setdefault("scalar", Measurement(note=f"{count} calls")).seconds.append(per_call)
+            for key, points in (("grid", grid), ("random", random_points)):
+                if lib.batch is not None:
+                    start = time.perf_counter()
+                    values = lib.batch(lib.system, points)
+                    elapsed = time.perf_counter() - start
+                    row.setdefault(key, Measurement(note="vectorized")).seconds.append(elapsed / len(points))
+                else:
+                    values, per_point, count = _loop(lib, points, budget=slow_budget)
+                    note = f"loop, {count} of {len(points)} points timed, extrapolated"
+                    row.setdefault(key, Measurement(note=note)).seconds.append(per_point)
+                if key == "grid" and r == 0:
+                    outputs[lib.name] = values
+    print(file=sys.stderr)
+
+    reference = outputs[libraries[0].name]
+    report: dict[str, Any] = {
+        "settings": {"repeats": repeats, "grid": grid_n, "random": random_n},
+        "libraries": {},
+    }
+    for lib in libraries:
+        row = results[lib.name]
+        values = outputs[lib.name]
+        error = float(np.nanmax(np.abs(values - reference[: len(values)])))
+        report["libraries"][lib.name] = {
+            **{k: {"median_seconds": m.median, "note": m.note} for k, m in row.items()},
+            "max_abs_error_vs_exact": error,
+            "grid_points_checked": len(values),
+        }
+    return report
+
+
+def _format(report: dict[str, Any]) -> str:
+    libs = report["libraries"]
+    ours = libs["fuzzyslide (exact)"]
+    lines = [
+        "| library | build (ms) | scalar (µs/call) | 101×101 grid (µs/pt) | random (µs/pt) | max error vs exact |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for name, row in libs.items():
+        lines.append(
+            f"| {name} | {row['build']['median_seconds'] * 1e3:.2f} | {row['scalar']['median_seconds'] * 1e6:.1f} | "
+            f"{row['grid']['median_seconds'] * 1e6:.2f} | {row['random']['median_seconds'] * 1e6:.2f} | "
+            f"{row['max_abs_error_vs_exact']:.1e} |"
+        )
+    lines += ["", "Ratios (peer time / fuzzyslide exact time; > 1 means fuzzyslide is faster):", ""]
+    lines += ["| peer | build | scalar | grid | random |", "|---|---:|---:|---:|---:|"]
+    for name, row in libs.items():
+        if name == "fuzzyslide (exact)":
+            continue
+        ratios = [row[k]["median_seconds"] / ours[k]["median_seconds"] for k in ("build", "scalar", "grid", "random")]
+        lines.append(f"| {name} | " + " | ".join(f"{r:,.0f}×" if r >= 10 else f"{r:.2f}×" for r in ratios) + " |")
+    notes = {
+        f"{name} {k}": row[k]["note"]
+        for name, row in libs.items()
+        for k in ("grid", "random")
+        if "loop" in row[k]["note"]
+    }
+    if notes:
+        lines += ["", *(f"- {k}: {v}" for k, v in notes.items())]
+    lines += [
+        "",
+        "Not yet measured (they arrive with their features): LookupTable on 10^6 points, the controller in the",
+        "loop (20 s DDMR scenario), Monte-Carlo throughput.",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--quick", action="store_true", help="reduced sizes and repeats (under a minute)")
+    parser.add_argument("--dry-run", action="store_true", help="tiny sizes, one repeat: checks every code path")
+    parser.add_argument("--json", metavar="PATH", help="also write the results as JSON")
+    parser.add_argument("--no-pin", action="store_true", help="do not pin the process to one CPU core")
+    args = parser.parse_args(argv)
+    report = run(quick=args.quick, dry_run=args.dry_run, pin=not args.no_pin)
+    print(_format(report))
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            json.dump(report, handle, indent=2)
+        print(f"\nwrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

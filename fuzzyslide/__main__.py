@@ -1,0 +1,10 @@
+"""``python -m fuzzyslide``: the command-line interface."""
+
+from __future__ import annotations
+
+import sys
+
+from .cli import main
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,364 @@
+"""Defuzzifiers: from an aggregated fuzzy set to a crisp value.
+
+Each defuzzifier works on the three representations of :mod:`fuzzyslide.integration`:
+samples (``linspace:N``, ``midpoint:N``), exact polynomial pieces, and adaptive
+quadrature panels.  A row whose set is empty gives NaN here; the engine replaces it
+by the output's default.
+
+=====================  ===========================================================
+key                    value
+=====================  ===========================================================
+``centroid``           ``∫ x f / ∫ f`` (centre of gravity)
+``bisector``           the x that splits the area in two halves
+``mean_of_maximum``    mean of the set where f is largest (``mom``)
+``smallest_of_maximum`` smallest x where f is largest (``som``)
+``largest_of_maximum``  largest x where f is largest (``lom``)
+``weighted_average``   ``Σ w_r c_r / Σ w_r`` over rules: activation times the centre
+                       of the rule's output term (the centre-average defuzzifier of
+                       the paper's eq. 17); needs no integration
+=====================  ===========================================================
+
+On samples, ``bisector`` follows the peer whose scheme it is: MATLAB's (the first
+sample where the running sum reaches half) for ``linspace``, fuzzylite's (the mean of
+the samples nearest to half) for ``midpoint``.  The maximum family takes the samples
+with the largest positive degree, as both peers do.  MATLAB's ``som``/``lom`` pick
+the smallest/largest *magnitude*; ours pick the smallest/largest value (fuzzylite's).
+"""
+
+from __future__ import annotations
+
+import warnings
+from abc import ABC, abstractmethod
+from typing import ClassVar
+
+import numpy as np
+
+from ._typing import BoolArray, FloatArray, IntArray
+from .errors import ParameterError, UnknownNameError
+from .integration import AdaptivePieces, ExactPieces, gauss_integral
+
+__all__ = [
+    "DEFUZZIFIERS",
+    "Bisector",
+    "Centroid",
+    "Defuzzifier",
+    "LargestOfMaximum",
+    "MeanOfMaximum",
+    "SmallestOfMaximum",
+    "WeightedAverage",
+    "lookup_defuzzifier",
+    "register_defuzzifier",
+]
+
+MAXIMUM_TIE_TOLERANCE = 1e-12
+"""Exact maximum family: degrees within this of the maximum count as maximal (the piece
+lines are rebuilt from Gauss nodes, which costs a few ulps)."""
+
+BISECTION_ITERATIONS = 60
+"""Bisector on non-linear pieces: bisection steps (2**-60 of a piece is below rounding)."""
+
+
+def _nan_reduce(function: str, values: FloatArray) -> FloatArray:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        result: FloatArray = getattr(np, function)(values, axis=1)
+    return result
+
+
+class Defuzzifier(ABC):
+    """Base class: implement :meth:`sampled`, :meth:`exact` and (optionally) :meth:`adaptive`."""
+
+    key: ClassVar[str] = ""
+    integrates: ClassVar[bool] = True
+    """False for defuzzifiers computed from rule activations alone."""
+    supports_adaptive: ClassVar[bool] = True
+    """Whether :meth:`adaptive` is implemented (terms that are not piecewise linear)."""
+    supports_polynomial: ClassVar[bool] = True
+    """Whether :meth:`exact` handles pieces of degree above 1 (probabilistic-sum aggregation)."""
+
+    @abstractmethod
+    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
+        """Defuzzify sampled sets.
+
+        Parameters
+        ----------
+        x : ndarray, shape (M,)
+            Sample points.
+        y : ndarray, shape (n, M)
+            Aggregated degrees.
+        scheme
+            ``"linspace"`` or ``"midpoint"``.
+
+        Returns
+        -------
+        ndarray, shape (n,)
+        """
+
+    @abstractmethod
+    def exact(self, pieces: ExactPieces) -> FloatArray:
+        """Defuzzify exactly integrated sets; returns shape (n,)."""
+
+    def adaptive(self, pieces: AdaptivePieces) -> FloatArray:
+        """Defuzzify sets integrated by adaptive quadrature; returns shape (n,)."""
+        raise NotImplementedError(self.key)
+
+
+def _divide(numerator: FloatArray, denominator: FloatArray) -> FloatArray:
+    """``numerator / denominator`` where the denominator is positive, NaN elsewhere."""
+    out = np.full(np.shape(numerator), np.nan)
+    np.divide(numerator, denominator, out=out, where=denominator > 0.0)
+    return out
+
+
+class Centroid(Defuzzifier):
+    """Centre of gravity ``∫ x f / ∫ f``."""
+
+    key = "centroid"
+
+    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
+        return _divide((x * y).sum(axis=1), y.sum(axis=1))
+
+    def exact(self, pieces: ExactPieces) -> FloatArray:
+        area, moment = pieces.totals()
+        empty = area <= 0.0
+        area[empty] = np.nan
+        moment /= area
+        result: FloatArray = moment
+        return result
+
+    def adaptive(self, pieces: AdaptivePieces) -> FloatArray:
+        area = np.bincount(pieces.row, weights=pieces.area, minlength=pieces.n_rows).astype(np.float64)
+        moment = np.bincount(pieces.row, weights=pieces.moment, minlength=pieces.n_rows).astype(np.float64)
+        return _divide(moment, area)
+
+
+def _bisect_partial(
+    pieces_function: ExactPieces | AdaptivePieces,
+    rows: IntArray,
+    a: FloatArray,
+    b: FloatArray,
+    need: FloatArray,
+    order: int,
+) -> FloatArray:
+    """Find z in [a, b] with ∫_a^z f = need, per row, by bisection."""
+    levels = pieces_function.levels[rows]
+    lo, hi = a.copy(), b.copy()
+    for _ in range(BISECTION_ITERATIONS):
+        mid = 0.5 * (lo + hi)
+        partial = gauss_integral(pieces_function.function, levels, a, mid, order)
+        below = partial < need
+        lo = np.where(below, mid, lo)
+        hi = np.where(below, hi, mid)
+    return 0.5 * (lo + hi)
+
+
+class Bisector(Defuzzifier):
+    """The x that divides the area under f into two equal halves."""
+
+    key = "bisector"
+
+    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
+        total = y.sum(axis=1, keepdims=True)
+        cumulative = np.cumsum(y, axis=1)
+        if scheme == "linspace":
+            index = np.argmax(cumulative >= 0.5 * total, axis=1)
+            return np.where(total[:, 0] > 0, x[index], np.nan)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            distance = np.abs(cumulative / total - 0.5)
+        nearest = distance == np.nanmin(np.where(np.isnan(distance), np.inf, distance), axis=1, keepdims=True)
+        return _nan_reduce("nanmean", np.where(nearest & (total > 0), x, np.nan))
+
+    def exact(self, pieces: ExactPieces) -> FloatArray:
+        n = pieces.area.shape[0]
+        total = pieces.area.sum(axis=1)
+        half = 0.5 * total
+        cumulative = np.cumsum(pieces.area, axis=1)
+        k = np.argmax(cumulative >= half[:, None], axis=1)
+        rows = np.arange(n)
+        a = pieces.left[rows, k]
+        b = pieces.right[rows, k]
+        need = half - (cumulative[rows, k] - pieces.area[rows, k])
+        if pieces.f_left is not None and pieces.f_right is not None:
+            fa = pieces.f_left[rows, k]
+            width = b - a
+            slope = np.zeros_like(width)
+            np.divide(pieces.f_right[rows, k] - fa, width, out=slope, where=width > 0)
+            # Solve fa t + slope t^2 / 2 = need for t >= 0, in the cancellation-free form.
+            root = np.sqrt(np.maximum(fa * fa + 2.0 * slope * need, 0.0))
+            denominator = fa + root
+            t = np.zeros_like(width)
+            np.divide(2.0 * need, denominator, out=t, where=denominator > 0)
+            z = np.clip(a + t, a, b)
+        else:
+            z = _bisect_partial(pieces, rows, a, b, need, pieces.order)
+        return np.where(total > 0, z, np.nan)
+
+    def adaptive(self, pieces: AdaptivePieces) -> FloatArray:
+        n = pieces.n_rows
+        total = np.bincount(pieces.row, weights=pieces.area, minlength=n)
+        cumulative = np.cumsum(pieces.area)
+        counts = np.bincount(pieces.row, minlength=n)
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        before_row = np.where(starts > 0, cumulative[np.maximum(starts - 1, 0)], 0.0)
+        within = cumulative - before_row[pieces.row]
+        reached = within >= 0.5 * total[pieces.row]
+        # First reaching panel of each row: panels are sorted by row, then by left end.
+        candidates = np.where(reached, np.arange(pieces.row.size), pieces.row.size)
+        first = np.full(n, pieces.row.size)
+        np.minimum.at(first, pieces.row, candidates)
+        valid = (total > 0) & (first < pieces.row.size)
+        index = np.where(valid, first, 0)
+        rows = np.arange(n)
+        need = 0.5 * total - (within[index] - pieces.area[index])
+        z = _bisect_partial(pieces, rows, pieces.left[index], pieces.right[index], need, 8)
+        return np.where(valid, z, np.nan)
+
+
+class _MaximumFamily(Defuzzifier):
+    supports_adaptive = False
+    supports_polynomial = False
+    reduce: ClassVar[str] = "nanmean"
+
+    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
+        top = (y > 0) & (y == y.max(axis=1, keepdims=True))
+        return _nan_reduce(self.reduce, np.where(top, x, np.nan))
+
+    def exact(self, pieces: ExactPieces) -> FloatArray:
+        left, right = pieces.left, pieces.right
+        if pieces.f_left is None or pieces.f_right is None:
+            raise TypeError(f"{self.key} needs piecewise-linear pieces")
+        valid = right > left
+        fa = np.where(valid, pieces.f_left, -np.inf)
+        fb = np.where(valid, pieces.f_right, -np.inf)
+        top = np.maximum(fa.max(axis=1), fb.max(axis=1))[:, None]
+        at_left = fa >= top - MAXIMUM_TIE_TOLERANCE
+        at_right = fb >= top - MAXIMUM_TIE_TOLERANCE
+        smallest = np.minimum(
+            np.where(at_left, left, np.inf).min(axis=1), np.where(at_right, right, np.inf).min(axis=1)
+        )
+        largest = np.maximum(
+            np.where(at_left, left, -np.inf).max(axis=1), np.where(at_right, right, -np.inf).max(axis=1)
+        )
+        empty = top[:, 0] <= 0
+        return np.where(empty, np.nan, self._combine(smallest, largest, at_left & at_right, left, right))
+
+    def _combine(
+        self,
+        smallest: FloatArray,
+        largest: FloatArray,
+        plateau: BoolArray,
+        left: FloatArray,
+        right: FloatArray,
+    ) -> FloatArray:
+        raise NotImplementedError
+
+
+class MeanOfMaximum(_MaximumFamily):
+    """Mean of the set where f is largest (measure-weighted over plateaus; the middle of the
+    smallest and largest maximiser when the maximum is reached only at isolated points)."""
+
+    key = "mean_of_maximum"
+    reduce = "nanmean"
+
+    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
+        width = np.where(plateau, right - left, 0.0)
+        measure = width.sum(axis=1)
+        centre = (width * 0.5 * (left + right)).sum(axis=1)
+        return np.where(measure > 0, _divide(centre, measure), 0.5 * (smallest + largest))
+
+
+class SmallestOfMaximum(_MaximumFamily):
+    """Smallest x where f is largest."""
+
+    key = "smallest_of_maximum"
+    reduce = "nanmin"
+
+    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
+        return smallest
+
+
+class LargestOfMaximum(_MaximumFamily):
+    """Largest x where f is largest."""
+
+    key = "largest_of_maximum"
+    reduce = "nanmax"
+
+    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
+        return largest
+
+
+class WeightedAverage(Defuzzifier):
+    """Centre average over rules: ``Σ w_r c_r / Σ w_r`` (the engine computes it)."""
+
+    key = "weighted_average"
+    integrates = False
+
+    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
+        raise TypeError("weighted_average does not integrate")
+
+    def exact(self, pieces: ExactPieces) -> FloatArray:
+        raise TypeError("weighted_average does not integrate")
+
+    @staticmethod
+    def from_activations(activation: FloatArray, centers: FloatArray) -> FloatArray:
+        """``Σ a c / Σ a`` along the last axis; NaN where ``Σ a = 0``.
+
+        Parameters
+        ----------
+        activation : ndarray, shape (n, C)
+        centers : ndarray, shape (C,)
+        """
+        return _divide(activation @ centers, activation.sum(axis=1))
+
+
+DEFUZZIFIERS: dict[str, Defuzzifier] = {
+    d.key: d
+    for d in (
+        Centroid(),
+        Bisector(),
+        MeanOfMaximum(),
+        SmallestOfMaximum(),
+        LargestOfMaximum(),
+        WeightedAverage(),
+    )
+}
+"""Registry of defuzzifiers by key."""
+
+_ALIASES = {
+    "mom": "mean_of_maximum",
+    "som": "smallest_of_maximum",
+    "lom": "largest_of_maximum",
+    "wtaver": "weighted_average",
+    "centre": "centroid",
+}
+
+
+def lookup_defuzzifier(key: str | Defuzzifier) -> Defuzzifier:
+    """Find a defuzzifier by key (``mom``, ``som``, ``lom`` are aliases).
+
+    Raises
+    ------
+    UnknownNameError
+        If it is not registered.
+    """
+    if isinstance(key, Defuzzifier):
+        return key
+    found = DEFUZZIFIERS.get(_ALIASES.get(key, key))
+    if found is None:
+        known = ", ".join(sorted(DEFUZZIFIERS))
+        raise UnknownNameError(f"unknown defuzzifier '{key}'; expected one of: {known}")
+    return found
+
+
+def register_defuzzifier(defuzzifier: Defuzzifier) -> Defuzzifier:
+    """Register a user defuzzifier under its ``key``.
+
+    Raises
+    ------
+    ParameterError
+        If the key is empty or taken.
+    """
+    if not defuzzifier.key or defuzzifier.key in DEFUZZIFIERS:
+        raise ParameterError(f"defuzzifier key {defuzzifier.key!r} is empty or already registered")
+    DEFUZZIFIERS[defuzzifier.key] = defuzzifier
+    return defuzzifier

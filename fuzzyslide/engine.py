@@ -1,0 +1,852 @@
+"""The Mamdani inference engine.
+
+One evaluation, as data (``n`` points, all at once, in chunks of bounded memory)::
+
+    inputs (n, n_inputs)
+      -> fuzzify every input term with one kernel call per membership class  (n, n_terms)
+      -> hedges and complements of the propositions the rules use            (n, n_atoms)
+      -> firing strength of every rule, folded with the t-norm / s-norm      (n, n_rules)
+      -> activation of every consequent (firing x weight)                    (n, n_consequents)
+      -> per output: aggregated set, integrated and defuzzified              (n,)
+
+Everything that does not depend on the inputs (term stacks, rule index arrays,
+breakpoint plans of the exact integration) is compiled once, when the system is
+built.  An unknown variable or term is reported then, naming the rule.
+
+    >>> from fuzzyslide import MamdaniSystem, InputVariable, OutputVariable, Triangle
+    >>> x = InputVariable("x", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)})
+    >>> y = OutputVariable("y", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)})
+    >>> system = MamdaniSystem([x], [y], ["if x is low then y is low", "if x is high then y is high"])
+    >>> float(system.evaluate({"x": 0.0})["y"])  # only 'low' fires: centroid of the half triangle
+    0.3333333333333333
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ._typing import ArrayLike, BoolArray, FloatArray, IntArray
+from .defuzzify import Defuzzifier, WeightedAverage, lookup_defuzzifier
+from .errors import BuildError, EvaluationError, FuzzySlideError
+from .hedges import HEDGES
+from .integration import (
+    AdaptivePieces,
+    AggregatedFunction,
+    ExactPlan,
+    Integration,
+    SmoothPlan,
+    integrate_adaptive,
+    integrate_exact,
+    parse_integration,
+    plan_exact,
+    plan_smooth,
+    smooth_breaks,
+    term_segments,
+)
+from .membership import MembershipFunction, Singleton
+from .norms import Operator, lookup
+from .rules import Connective, Expression, Negation, Proposition, Rule, RuleTable
+from .variable import InputVariable, OutputVariable
+
+__all__ = ["InferenceResult", "MamdaniSystem"]
+
+MEMORY_BUDGET = 1 << 21
+"""Elements (float64) of the largest intermediate array of one chunk: 16 MiB."""
+
+_EXACT_AGGREGATIONS = ("maximum", "sum", "probabilistic_sum")
+_EXACT_IMPLICATIONS = ("minimum", "product")
+
+
+class _StackedMembership:
+    """Evaluate a list of membership functions, grouped by class, with one kernel call per class.
+
+    With ``axis=-1``, ``__call__(x)`` takes ``x`` of shape ``(..., K)`` (or
+    ``(..., 1)``) and returns the degree of function ``k`` at ``x[..., k]``.  With
+    ``axis=-2`` it takes ``x`` of shape ``(..., 1, M)`` and returns ``(..., K, M)``:
+    every function at every point, the points on the contiguous last axis.
+    """
+
+    def __init__(self, functions: Sequence[MembershipFunction], *, axis: int = -1) -> None:
+        self.size = len(functions)
+        self.axis = axis
+        groups: dict[type[MembershipFunction], list[int]] = {}
+        singles: list[int] = []
+        for k, mf in enumerate(functions):
+            if type(mf).stackable:
+                groups.setdefault(type(mf), []).append(k)
+            else:
+                singles.append(k)
+        shape = (-1,) if axis == -1 else (-1, 1)
+        self.groups: list[tuple[Callable[[FloatArray], FloatArray], IntArray, FloatArray | None]] = []
+        for cls, members in groups.items():
+            params = tuple(
+                np.array([functions[k].parameters[p] for k in members]).reshape(shape)
+                for p in range(len(cls.parameter_names))
+            )
+            heights = np.array([functions[k].height for k in members]).reshape(shape)
+            self.groups.append(
+                (
+                    cls.stack(params),
+                    np.array(members, dtype=np.intp),
+                    None if np.all(heights == 1.0) else heights,
+                )
+            )
+        self.singles = [(k, functions[k]) for k in singles]
+        only = len(self.groups) == 1 and not self.singles
+        self.direct = only and bool(np.array_equal(self.groups[0][1], np.arange(self.size)))
+
+    def unclipped_linear(self) -> Callable[[FloatArray], FloatArray] | None:
+        """For one stack of trapezoids/triangles of unit height: ``min(up, down)`` unclipped, else None."""
+        if not self.direct or self.groups[0][2] is not None:
+            return None
+        return getattr(self.groups[0][0], "unclipped", None)
+
+    def __call__(self, x: FloatArray) -> FloatArray:
+        if self.direct:
+            evaluate, _, heights = self.groups[0]
+            out = evaluate(x)
+            return out if heights is None else out * heights
+        if self.axis == -1:
+            shape = np.broadcast_shapes((*x.shape[:-1], self.size), x.shape)
+            wide = x.shape[-1] == self.size
+        else:
+            shape = (*x.shape[:-2], self.size, x.shape[-1])
+            wide = False
+        result = np.empty(shape)
+        for evaluate, members, heights in self.groups:
+            values = evaluate(x[..., members] if wide else x)
+            if heights is not None:
+                values = values * heights
+            if self.axis == -1:
+                result[..., members] = values
+            else:
+                result[..., members, :] = values
+        for k, mf in self.singles:
+            if self.axis == -1:
+                result[..., k] = mf(x[..., k] if wide else x[..., 0])
+            else:
+                result[..., k, :] = mf(x[..., 0, :])
+        return result
+
+
+@dataclass(frozen=True)
+class InferenceResult:
+    """Everything one evaluation computed.
+
+    Attributes
+    ----------
+    outputs : dict of str to ndarray, each of shape S
+        Crisp outputs, ``S`` the broadcast shape of the inputs.
+    firing : ndarray, shape S + (n_rules,)
+        Firing strength of each rule (before its weight), in the order of
+        :attr:`MamdaniSystem.rules`.
+    activation : dict of str to ndarray, each of shape S + (n_terms,)
+        Per output, the largest activation (firing x weight) of each of its terms.
+    no_fire : dict of str to ndarray of bool, each of shape S
+        Per output, where no rule concluding on it fired (the output there is the
+        variable's ``default``).
+    """
+
+    outputs: dict[str, FloatArray]
+    firing: FloatArray
+    activation: dict[str, FloatArray]
+    no_fire: dict[str, BoolArray]
+
+
+@dataclass
+class _OutputPlan:
+    variable: OutputVariable
+    defuzzifier: Defuzzifier
+    integration: Integration
+    implication: Operator
+    aggregation: Operator
+    consequent_rule: IntArray
+    consequent_term: IntArray
+    consequent_weight: FloatArray | None
+    merge_starts: IntArray | None
+    contribution_terms: IntArray
+    terms: _StackedMembership
+    centers: FloatArray
+    exact: ExactPlan | None = None
+    smooth: SmoothPlan | None = None
+    smooth_functions: list[MembershipFunction] = field(default_factory=list)
+    nodes: FloatArray | None = None
+    node_degrees: FloatArray | None = None
+    per_point_cost: int = 1
+    function: AggregatedFunction = field(init=False)
+
+    def __post_init__(self) -> None:
+        terms = self.terms
+        implication = self.implication.function
+        aggregation = self.aggregation
+        # contribution c uses used-term position contribution_terms[c]
+        gather = None if np.array_equal(self.contribution_terms, np.arange(terms.size)) else self.contribution_terms
+
+        # Terms on axis 1, points on the contiguous last axis: (n, C, m).
+        fused = terms.unclipped_linear()
+        if implication is np.minimum and aggregation.key == "maximum" and fused is not None and gather is None:
+            # max_t min(h_t, max(0, min(up_t, down_t))) = max(0, max_t min(h_t, up_t, down_t)) for h >= 0:
+            # the clips at 0 and 1 move out of the (n, C, m) arrays onto the (n, m) result.
+            def function(x: FloatArray, levels: FloatArray) -> FloatArray:
+                mu = fused(x[:, None, :])
+                np.minimum(mu, levels[:, :, None], out=mu)
+                result: FloatArray = mu.max(axis=1)
+                np.maximum(result, 0.0, out=result)
+                return result
+
+        elif implication is np.minimum and aggregation.key == "maximum":
+
+            def function(x: FloatArray, levels: FloatArray) -> FloatArray:
+                mu = terms(x[:, None, :])
+                if gather is not None:
+                    mu = mu[:, gather, :]
+                np.minimum(mu, levels[:, :, None], out=mu)
+                result: FloatArray = mu.max(axis=1)
+                return result
+
+        else:
+
+            def function(x: FloatArray, levels: FloatArray) -> FloatArray:
+                mu = terms(x[:, None, :])
+                if gather is not None:
+                    mu = mu[:, gather, :]
+                return aggregation.reduce(implication(levels[:, :, None], mu), axis=1)
+
+        self.function = function
+
+
+class MamdaniSystem:
+    """A Mamdani fuzzy inference system.
+
+    Parameters
+    ----------
+    inputs, outputs
+        The variables.  Names must be distinct.
+    rules
+        :class:`~fuzzyslide.rules.Rule` objects, rule statements (``str``) and
+        :class:`~fuzzyslide.rules.RuleTable` objects, in any mix.
+    name, description
+        Free text.
+    conjunction, disjunction
+        T-norm for ``and`` and s-norm for ``or`` (registry keys of
+        :mod:`fuzzyslide.norms`).
+    implication
+        ``minimum`` (clip) or ``product`` (scale).
+    aggregation
+        Default aggregation of the outputs: any s-norm or ``sum``.
+    defuzzifier
+        Default defuzzifier of the outputs (:mod:`fuzzyslide.defuzzify`).
+    integration
+        ``"exact"`` (default), ``"linspace:N"`` or ``"midpoint:N"``.
+
+    Raises
+    ------
+    BuildError
+        Listing every problem: unknown variables, terms, hedges or operators in the
+        rules (naming each rule), duplicate names, unsupported combinations.
+    """
+
+    def __init__(
+        self,
+        inputs: Sequence[InputVariable],
+        outputs: Sequence[OutputVariable],
+        rules: Sequence[Rule | RuleTable | str],
+        *,
+        name: str = "",
+        description: str = "",
+        conjunction: str = "minimum",
+        disjunction: str = "maximum",
+        implication: str = "minimum",
+        aggregation: str = "maximum",
+        defuzzifier: str = "centroid",
+        integration: str | Integration = "exact",
+    ) -> None:
+        self.name = name
+        self.description = description
+        self.inputs: tuple[InputVariable, ...] = tuple(inputs)
+        self.outputs: tuple[OutputVariable, ...] = tuple(outputs)
+        problems: list[str] = []
+        names = [v.name for v in (*self.inputs, *self.outputs)]
+        for duplicate in sorted({n for n in names if names.count(n) > 1}):
+            problems.append(f"variable name '{duplicate}' is used more than once")
+        for role, given, cls in (("input", self.inputs, InputVariable), ("output", self.outputs, OutputVariable)):
+            for variable in given:
+                if not isinstance(variable, cls):
+                    problems.append(f"{role} '{getattr(variable, 'name', variable)}' must be an {cls.__name__}")
+        if not self.inputs:
+            problems.append("a system needs at least one input variable")
+        if not self.outputs:
+            problems.append("a system needs at least one output variable")
+
+        self.rule_tables: tuple[RuleTable, ...] = tuple(r for r in rules if isinstance(r, RuleTable))
+        expanded: list[Rule] = []
+        for r in rules:
+            if isinstance(r, RuleTable):
+                expanded.extend(r.rules())
+            elif isinstance(r, str):
+                try:
+                    expanded.append(Rule.parse(r))
+                except FuzzySlideError as exc:
+                    problems.append(str(exc))
+            elif isinstance(r, Rule):
+                expanded.append(r)
+            else:  # callers without type checking
+                problems.append(  # type: ignore[unreachable]
+                    f"a rule must be a Rule, a statement or a RuleTable, but got {type(r).__name__}"
+                )
+        self.rules: tuple[Rule, ...] = tuple(expanded)
+
+        operators: dict[str, Operator] = {}
+        for family, label, key in (
+            ("t-norm", "conjunction", conjunction),
+            ("s-norm", "disjunction", disjunction),
+            ("implication", "implication", implication),
+            ("aggregation", "aggregation", aggregation),
+        ):
+            try:
+                operators[label] = lookup(family, key)
+            except FuzzySlideError as exc:
+                problems.append(f"{label}: {exc}")
+        try:
+            self._defuzzifier = lookup_defuzzifier(defuzzifier)
+        except FuzzySlideError as exc:
+            problems.append(f"defuzzifier: {exc}")
+        try:
+            self.integration = parse_integration(integration)
+        except FuzzySlideError as exc:
+            problems.append(str(exc))
+        if problems:
+            raise BuildError(problems)
+        self.conjunction = operators["conjunction"]
+        self.disjunction = operators["disjunction"]
+        self.implication = operators["implication"]
+        self.aggregation = operators["aggregation"]
+        self._compile_antecedents(problems)
+        self._compile_consequents(problems)
+        if problems:
+            raise BuildError(problems)
+        self._input_names = self.input_names
+        self._lows = np.array([v.low for v in self.inputs])
+        self._highs = np.array([v.high for v in self.inputs])
+        self._all_clip = all(v.out_of_range == "clip" for v in self.inputs)
+        self._plans: dict[str, list[_OutputPlan]] = {}
+        self._default_plans = self._plans[str(self.integration)] = self._plan_outputs(self.integration)
+        self._cost = max(p.per_point_cost for p in self._default_plans)
+
+    # ------------------------------------------------------------------ compilation
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """Names of the inputs, in order."""
+        return tuple(v.name for v in self.inputs)
+
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """Names of the outputs, in order."""
+        return tuple(v.name for v in self.outputs)
+
+    @property
+    def settings(self) -> dict[str, str]:
+        """The operator and defuzzification settings, by role."""
+        return {
+            "conjunction": self.conjunction.key,
+            "disjunction": self.disjunction.key,
+            "implication": self.implication.key,
+            "aggregation": self.aggregation.key,
+            "defuzzifier": self._defuzzifier.key,
+            "integration": str(self.integration),
+        }
+
+    def _describe(self, index: int) -> str:
+        return f"rule {index + 1} ('{self.rules[index]}')"
+
+    def _compile_antecedents(self, problems: list[str]) -> None:
+        input_index = {v.name: i for i, v in enumerate(self.inputs)}
+        output_names = {v.name for v in self.outputs}
+        columns: list[tuple[int, int]] = []
+        offset = {}
+        for i, v in enumerate(self.inputs):
+            offset[v.name] = len(columns)
+            columns.extend((i, t) for t in range(len(v.terms)))
+        self._input_terms = _StackedMembership([self.inputs[i].terms[t][1] for i, t in columns])
+        self._input_sources = np.array([i for i, _ in columns], dtype=np.intp)
+        self._n_columns = len(columns)
+
+        atoms: dict[tuple[int, tuple[str, ...]], int] = {}
+
+        def atom(rule_index: int, p: Proposition) -> int:
+            if p.variable not in input_index:
+                where = "an output variable" if p.variable in output_names else "not a variable of this system"
+                problems.append(
+                    f"{self._describe(rule_index)}: '{p.variable}' in the condition is {where}; "
+                    f"inputs are: {', '.join(input_index)}"
+                )
+                return 0
+            variable = self.inputs[input_index[p.variable]]
+            if p.term not in variable.term_names:
+                problems.append(
+                    f"{self._describe(rule_index)}: variable '{p.variable}' has no term '{p.term}'; "
+                    f"its terms are: {', '.join(variable.term_names)}"
+                )
+                return 0
+            for hedge in p.hedges:
+                if hedge not in HEDGES:
+                    problems.append(
+                        f"{self._describe(rule_index)}: unknown hedge '{hedge}'; expected one of: {', '.join(HEDGES)}"
+                    )
+                    return 0
+            key = (offset[p.variable] + variable.index(p.term), p.hedges)
+            return atoms.setdefault(key, len(atoms))
+
+        flat_and: list[tuple[int, list[int]]] = []
+        flat_or: list[tuple[int, list[int]]] = []
+        trees: list[tuple[int, Expression]] = []
+        for r, rule in enumerate(self.rules):
+            a = rule.antecedent
+            if isinstance(a, Proposition):
+                flat_and.append((r, [atom(r, a)]))
+            elif isinstance(a, Connective) and all(isinstance(o, Proposition) for o in a.operands):
+                target = flat_and if a.operator == "and" else flat_or
+                target.append((r, [atom(r, o) for o in a.operands]))  # type: ignore[arg-type]
+            else:
+                self._register_tree_atoms(r, a, atom)
+                trees.append((r, a))
+        self._atom_keys = list(atoms)
+        self._atom_index = atoms
+        self._needs_atoms = any(h for _, h in atoms)
+        n_atoms = len(atoms) if self._needs_atoms else self._n_columns
+        self._one, self._zero = n_atoms, n_atoms + 1
+
+        def pack(group: list[tuple[int, list[int]]], pad: int) -> tuple[IntArray, IntArray]:
+            if not group:
+                return np.zeros(0, dtype=np.intp), np.zeros((0, 0), dtype=np.intp)
+            arity = max(len(ix) for _, ix in group)
+            matrix = np.full((len(group), arity), pad, dtype=np.intp)
+            for k, (_, ix) in enumerate(group):
+                matrix[k, : len(ix)] = [self._atom_column(i) for i in ix]
+            return np.array([r for r, _ in group], dtype=np.intp), matrix
+
+        and_rules, and_atoms = pack(flat_and, self._one)
+        or_rules, or_atoms = pack(flat_or, self._zero)
+        self._trees = trees
+        self._pads = bool((and_atoms == self._one).any() or (or_atoms == self._zero).any())
+        # Stored transposed and contiguous: one index array per operand position.
+        self._and_rules, self._and_atoms = and_rules, np.ascontiguousarray(and_atoms.T)
+        self._or_rules, self._or_atoms = or_rules, np.ascontiguousarray(or_atoms.T)
+        self._identity_order = not flat_or and not trees and np.array_equal(self._and_rules, np.arange(len(self.rules)))
+
+    def _atom_column(self, atom_id: int) -> int:
+        return atom_id if self._needs_atoms else self._atom_keys[atom_id][0]
+
+    def _register_tree_atoms(self, r: int, expression: Expression, atom: Any) -> None:
+        if isinstance(expression, Proposition):
+            atom(r, expression)
+        elif isinstance(expression, Negation):
+            self._register_tree_atoms(r, expression.operand, atom)
+        else:
+            for operand in expression.operands:
+                self._register_tree_atoms(r, operand, atom)
+
+    def _compile_consequents(self, problems: list[str]) -> None:
+        output_index = {v.name: i for i, v in enumerate(self.outputs)}
+        per_output: list[list[tuple[int, int, float]]] = [[] for _ in self.outputs]
+        for r, rule in enumerate(self.rules):
+            for c in rule.consequents:
+                if c.variable not in output_index:
+                    problems.append(
+                        f"{self._describe(r)}: '{c.variable}' after 'then' is not an output variable; "
+                        f"outputs are: {', '.join(output_index)}"
+                    )
+                    continue
+                variable = self.outputs[output_index[c.variable]]
+                if c.term not in variable.term_names:
+                    problems.append(
+                        f"{self._describe(r)}: variable '{c.variable}' has no term '{c.term}'; "
+                        f"its terms are: {', '.join(variable.term_names)}"
+                    )
+                    continue
+                if c.hedges:
+                    problems.append(f"{self._describe(r)}: hedges on a consequent ('{c}') are not supported")
+                    continue
+                per_output[output_index[c.variable]].append((r, variable.index(c.term), rule.weight))
+        self._consequents = per_output
+
+    def _plan_outputs(self, integration: Integration) -> list[_OutputPlan]:
+        problems: list[str] = []
+        plans = []
+        for variable, consequents in zip(self.outputs, self._consequents, strict=True):
+            try:
+                plans.append(self._plan_output(variable, consequents, integration))
+            except BuildError as exc:
+                problems.extend(exc.problems)
+        if problems:
+            raise BuildError(problems)
+        return plans
+
+    def _plan_output(
+        self,
+        variable: OutputVariable,
+        consequents: list[tuple[int, int, float]],
+        integration: Integration,
+    ) -> _OutputPlan:
+        try:
+            defuzzifier = lookup_defuzzifier(variable.defuzzifier) if variable.defuzzifier else self._defuzzifier
+            aggregation = lookup("aggregation", variable.aggregation) if variable.aggregation else self.aggregation
+        except FuzzySlideError as exc:
+            raise BuildError(f"output '{variable.name}': {exc}") from None
+        rule_idx = np.array([r for r, _, _ in consequents], dtype=np.intp)
+        term_idx = np.array([t for _, t, _ in consequents], dtype=np.intp)
+        weights = np.array([w for _, _, w in consequents])
+        used = sorted(set(term_idx.tolist()))
+        position = {t: k for k, t in enumerate(used)}
+        used_functions = [variable.terms[t][1] for t in used]
+        merge_starts = None
+        if aggregation.key == "maximum" and consequents:
+            # Max aggregation of clipped (or scaled) copies of one term is that term clipped at
+            # the largest activation, so the consequents of a term merge into one contribution.
+            order = np.argsort(term_idx, kind="stable")
+            rule_idx, term_idx, weights = rule_idx[order], term_idx[order], weights[order]
+            merge_starts = np.flatnonzero(np.r_[True, term_idx[1:] != term_idx[:-1]])
+            contribution_terms = np.arange(len(used), dtype=np.intp)
+        else:
+            contribution_terms = np.array([position[t] for t in term_idx.tolist()], dtype=np.intp)
+        plan = _OutputPlan(
+            variable=variable,
+            defuzzifier=defuzzifier,
+            integration=integration,
+            implication=self.implication,
+            aggregation=aggregation,
+            consequent_rule=rule_idx,
+            consequent_term=term_idx,
+            consequent_weight=None if np.all(weights == 1.0) else weights,
+            merge_starts=merge_starts,
+            contribution_terms=contribution_terms,
+            terms=_StackedMembership(used_functions, axis=-2),
+            smooth_functions=list(used_functions),
+            centers=np.array([variable.terms[t][1].core_center() for t in term_idx.tolist()]),
+        )
+        where = f"output '{variable.name}'"
+        n_contrib = max(1, contribution_terms.size)
+        if not defuzzifier.integrates or not consequents:
+            plan.per_point_cost = n_contrib
+            return plan
+        singletons = [variable.terms[t][0] for t in used if isinstance(variable.terms[t][1], Singleton)]
+        if singletons:
+            raise BuildError(
+                f"{where}: singleton terms {singletons} have no area, so '{defuzzifier.key}' is undefined; "
+                "use defuzzifier='weighted_average'"
+            )
+        if integration.kind != "exact":
+            plan.nodes = integration.nodes(variable.low, variable.high)
+            degrees = plan.terms(plan.nodes[None, None, :])[0]
+            plan.node_degrees = degrees[contribution_terms][None, :, :]
+            plan.per_point_cost = plan.nodes.size * n_contrib
+            return plan
+        piecewise = all(f.is_piecewise_linear for f in used_functions)
+        if piecewise and self.implication.key in _EXACT_IMPLICATIONS and aggregation.key in _EXACT_AGGREGATIONS:
+            segments = {}
+            vertices = {}
+            for k, f in enumerate(used_functions):
+                xs, ys = f.vertices()
+                segments[k] = term_segments(xs, ys, variable.low, variable.high, k)
+                vertices[k] = (xs, ys)
+            plan.exact = plan_exact(
+                contribution_terms.tolist(),
+                segments,
+                vertices,
+                variable.low,
+                variable.high,
+                implication=self.implication.key,
+                aggregation=aggregation.key,
+            )
+            if plan.exact.degree > 1 and not defuzzifier.supports_polynomial:
+                raise BuildError(
+                    f"{where}: exact '{defuzzifier.key}' is not available with '{aggregation.key}' "
+                    "aggregation; use a sampled integration such as 'midpoint:1000'"
+                )
+            breaks = plan.exact.fixed.size + plan.exact.level_contribution.size + plan.exact.cross_contribution[0].size
+            plan.per_point_cost = (
+                breaks * (plan.exact.gauss_nodes.size if plan.exact.jumps or plan.exact.degree > 1 else 1) * n_contrib
+            )
+            return plan
+        if not defuzzifier.supports_adaptive:
+            raise BuildError(
+                f"{where}: exact '{defuzzifier.key}' needs piecewise-linear output terms with min or product "
+                "implication and max, sum or probabilistic_sum aggregation; "
+                "use a sampled integration such as 'midpoint:1000'"
+            )
+        plan.smooth = plan_smooth(
+            contribution_terms.tolist(),
+            list(used_functions),
+            [f.characteristic_points() for f in used_functions],
+            variable.low,
+            variable.high,
+            aggregation=aggregation.key,
+        )
+        plan.per_point_cost = (plan.smooth.fixed.size + plan.smooth.pair_piece.size) * 64 * n_contrib
+        return plan
+
+    # ------------------------------------------------------------------ evaluation
+
+    def _input_matrix(self, inputs: Mapping[str, ArrayLike] | ArrayLike) -> tuple[FloatArray, tuple[int, ...]]:
+        names = self._input_names
+        if type(inputs) is dict or isinstance(inputs, Mapping):
+            if len(inputs) == len(names):
+                try:
+                    point = [inputs[n] for n in names]
+                except KeyError:
+                    point = []
+                if point and all(isinstance(v, float | int) for v in point):
+                    return np.array([point], dtype=np.float64), ()
+            missing = [n for n in names if n not in inputs]
+            extra = [str(k) for k in inputs if k not in names]
+            if missing or extra:
+                parts = []
+                if missing:
+                    parts.append(f"missing {', '.join(missing)}")
+                if extra:
+                    parts.append(f"unknown {', '.join(extra)}")
+                raise EvaluationError(f"inputs must be exactly {', '.join(names)}; {'; '.join(parts)}")
+            try:
+                arrays = np.broadcast_arrays(*(np.asarray(inputs[n], dtype=np.float64) for n in names))
+            except ValueError as exc:
+                raise EvaluationError(f"input arrays do not broadcast to one shape: {exc}") from None
+            except TypeError as exc:
+                raise EvaluationError(f"inputs must be numbers or arrays of numbers: {exc}") from None
+            shape = arrays[0].shape
+            return np.stack([a.reshape(-1) for a in arrays], axis=1), shape
+        try:
+            matrix = np.asarray(inputs, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise EvaluationError(f"inputs must be a mapping or an array of numbers: {exc}") from None
+        if matrix.ndim == 1 and matrix.size == len(names):
+            return matrix.reshape(1, -1), ()
+        if matrix.ndim == 2 and matrix.shape[1] == len(names):
+            return matrix, (matrix.shape[0],)
+        raise EvaluationError(
+            f"an input array must have shape (N, {len(names)}) or ({len(names)},), but got shape {matrix.shape}"
+        )
+
+    def _plans_for(self, integration: str | Integration | None) -> list[_OutputPlan]:
+        if integration is None:
+            return self._default_plans
+        scheme = parse_integration(integration)
+        key = str(scheme)
+        if key not in self._plans:
+            self._plans[key] = self._plan_outputs(scheme)
+        return self._plans[key]
+
+    def _fire(self, x: FloatArray) -> FloatArray:
+        mu = self._input_terms(x.take(self._input_sources, axis=1))
+        if self._needs_atoms:
+            columns = []
+            for column, hedges in self._atom_keys:
+                value = mu[:, column]
+                for hedge in reversed(hedges):
+                    value = HEDGES[hedge](value)
+                columns.append(value)
+            atoms = np.stack(columns, axis=1)
+        else:
+            atoms = mu
+        if self._pads or self._trees:
+            n = atoms.shape[0]
+            atoms = np.concatenate([atoms, np.ones((n, 1)), np.zeros((n, 1))], axis=1)
+        results = []
+        for rules, matrix, op in (
+            (self._and_rules, self._and_atoms, self.conjunction),
+            (self._or_rules, self._or_atoms, self.disjunction),
+        ):
+            if not rules.size:
+                continue
+            value = atoms.take(matrix[0], axis=1)
+            for column in matrix[1:]:
+                value = op.function(value, atoms.take(column, axis=1))
+            results.append((rules, value))
+        if self._identity_order:
+            return results[0][1]
+        firing = np.empty((x.shape[0], len(self.rules)))
+        for rules, value in results:
+            firing[:, rules] = value
+        for r, expression in self._trees:
+            firing[:, r] = self._tree(expression, atoms)
+        return firing
+
+    def _tree(self, expression: Expression, atoms: FloatArray) -> FloatArray:
+        if isinstance(expression, Proposition):
+            key = (self._proposition_column(expression), expression.hedges)
+            return atoms[:, self._atom_column(self._atom_index[key])]
+        if isinstance(expression, Negation):
+            return 1.0 - self._tree(expression.operand, atoms)
+        op = self.conjunction if expression.operator == "and" else self.disjunction
+        values = [self._tree(o, atoms) for o in expression.operands]
+        result = values[0]
+        for v in values[1:]:
+            result = op.function(result, v)
+        return result
+
+    def _proposition_column(self, p: Proposition) -> int:
+        column = 0
+        for v in self.inputs:
+            if v.name == p.variable:
+                return column + v.index(p.term)
+            column += len(v.terms)
+        raise AssertionError("unreachable: propositions are checked at build time")  # pragma: no cover
+
+    def _defuzzify(self, plan: _OutputPlan, firing: FloatArray, details: bool) -> tuple[FloatArray, FloatArray | None]:
+        """Crisp values (n,) and, with ``details``, the consequent activations (n, Q)."""
+        n = firing.shape[0]
+        variable = plan.variable
+        if not plan.consequent_rule.size:
+            return np.full(n, variable.default), np.zeros((n, 0))
+        act = firing.take(plan.consequent_rule, axis=1)
+        if plan.consequent_weight is not None:
+            act *= plan.consequent_weight
+        if plan.merge_starts is not None:
+            levels = np.maximum.reduceat(act, plan.merge_starts, axis=1)
+        else:
+            levels = act
+        defuzzifier = plan.defuzzifier
+        if not defuzzifier.integrates:
+            value = WeightedAverage.from_activations(act, plan.centers)
+        elif plan.exact is not None:
+            value = defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))
+        elif plan.nodes is not None and plan.node_degrees is not None:
+            # Sampled: the term degrees at the fixed nodes were computed when the plan was made.
+            implied = plan.implication.function(levels[:, :, None], plan.node_degrees)
+            y = plan.aggregation.reduce(implied, axis=1)
+            value = defuzzifier.sampled(plan.nodes, y, plan.integration.kind)
+        else:
+            assert plan.smooth is not None
+            breaks = smooth_breaks(plan.smooth, levels, plan.smooth_functions)
+            pieces: AdaptivePieces = integrate_adaptive(levels, plan.function, breaks, variable.low, variable.high)
+            value = defuzzifier.adaptive(pieces)
+        # Defuzzifiers give NaN for an empty set; where no rule fired the set is empty.
+        if not math.isnan(variable.default):
+            value = np.where(np.isnan(value), variable.default, value)
+        return value, (act if details else None)
+
+    @staticmethod
+    def _term_activation(plan: _OutputPlan, act: FloatArray) -> FloatArray:
+        n_terms = len(plan.variable.terms)
+        out = np.zeros((act.shape[0], n_terms))
+        if act.shape[1]:
+            np.maximum.at(out.T, plan.consequent_term, act.T)
+        return out
+
+    def inference(
+        self, inputs: Mapping[str, ArrayLike] | ArrayLike, *, integration: str | None = None
+    ) -> InferenceResult:
+        """Evaluate and return outputs, firing strengths, term activations and no-fire masks.
+
+        Parameters
+        ----------
+        inputs
+            Mapping input name -> scalar or array (broadcast together to shape ``S``), an
+            array of shape ``(N, n_inputs)`` (``S = (N,)``), or one point of shape
+            ``(n_inputs,)`` (``S = ()``).
+        integration
+            Override the system's integration scheme for this call.
+
+        Returns
+        -------
+        InferenceResult
+        """
+        return self._run(inputs, integration, details=True)  # type: ignore[return-value]
+
+    def evaluate(
+        self, inputs: Mapping[str, ArrayLike] | ArrayLike, *, integration: str | None = None
+    ) -> dict[str, FloatArray]:
+        """Crisp outputs for many input points at once.
+
+        Parameters
+        ----------
+        inputs
+            Mapping input name -> scalar or array (broadcast together to shape ``S``), an
+            array of shape ``(N, n_inputs)`` (``S = (N,)``), or one point of shape
+            ``(n_inputs,)`` (``S = ()``).
+        integration
+            Override the system's integration scheme for this call.
+
+        Returns
+        -------
+        dict of str to ndarray of shape S
+            One entry per output.  NaN where an input is NaN; the output's ``default``
+            where no rule fired.
+
+        Raises
+        ------
+        EvaluationError
+            Wrong input names or shapes, or a value out of range for an input whose
+            policy is ``raise``.
+        """
+        return self._run(inputs, integration, details=False)  # type: ignore[return-value]
+
+    def _run(
+        self, inputs: Mapping[str, ArrayLike] | ArrayLike, integration: str | None, *, details: bool
+    ) -> dict[str, FloatArray] | InferenceResult:
+        plans = self._plans_for(integration)
+        raw, shape = self._input_matrix(inputs)
+        if self._all_clip:
+            x = np.maximum(raw, self._lows)
+            np.minimum(x, self._highs, out=x)
+        else:
+            x = np.stack([v.prepare(raw[:, i]) for i, v in enumerate(self.inputs)], axis=1)
+        has_nan = math.isnan(float(x.sum()))
+        nan_rows = np.isnan(x).any(axis=1) if has_nan else None
+        if has_nan:
+            x = np.where(np.isnan(x), self._lows, x)
+        n = x.shape[0]
+        cost = self._cost if plans is self._default_plans else max(p.per_point_cost for p in plans)
+        chunk = max(1, MEMORY_BUDGET // max(cost, 1))
+        if n <= chunk and not details and nan_rows is None:
+            # One chunk: no preallocation and copying.
+            firing = self._fire(x)
+            return {p.variable.name: self._defuzzify(p, firing, False)[0].reshape(shape) for p in plans}
+        outputs = {p.variable.name: np.empty(n) for p in plans}
+        activation = {p.variable.name: np.zeros((n, len(p.variable.terms))) for p in plans} if details else {}
+        no_fire = {p.variable.name: np.ones(n, dtype=bool) for p in plans} if details else {}
+        firing_all = np.empty((n, len(self.rules))) if details else None
+        for start in range(0, n, chunk):
+            stop = min(n, start + chunk)
+            firing = self._fire(x[start:stop])
+            if firing_all is not None:
+                firing_all[start:stop] = firing
+            for p in plans:
+                value, act = self._defuzzify(p, firing, details)
+                name = p.variable.name
+                outputs[name][start:stop] = value
+                if act is not None:
+                    terms = self._term_activation(p, act)
+                    activation[name][start:stop] = terms
+                    no_fire[name][start:stop] = ~(terms > 0.0).any(axis=1)
+        for name in outputs:
+            if nan_rows is not None:
+                outputs[name][nan_rows] = math.nan
+            outputs[name] = outputs[name].reshape(shape)
+        if not details:
+            return outputs
+        assert firing_all is not None
+        if nan_rows is not None:
+            # A NaN input has no firing strengths; it is not a "no rule fired" point either.
+            firing_all[nan_rows] = math.nan
+            for name in activation:
+                activation[name][nan_rows] = math.nan
+                no_fire[name][nan_rows] = False
+        return InferenceResult(
+            outputs=outputs,
+            firing=firing_all.reshape((*shape, len(self.rules))),
+            activation={k: v.reshape((*shape, v.shape[1])) for k, v in activation.items()},
+            no_fire={k: v.reshape(shape) for k, v in no_fire.items()},
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"MamdaniSystem(name={self.name!r}, inputs={list(self.input_names)}, "
+            f"outputs={list(self.output_names)}, rules={len(self.rules)}, "
+            f"integration='{self.integration}')"
+        )

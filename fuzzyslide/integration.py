@@ -1,0 +1,757 @@
+"""Integration of the aggregated output fuzzy set.
+
+Three schemes, chosen by a string:
+
+``exact`` (default)
+    For piecewise-linear output terms, min or product implication and max, sum or
+    probabilistic-sum aggregation, the aggregated set is piecewise polynomial
+    between breakpoints that can be listed in advance: term vertices, clip points
+    (where a term reaches a rule's activation level) and crossings of two terms.
+    The engine computes those breakpoints per input point, sorts them, and
+    integrates each piece with a Gauss-Legendre rule of high enough degree to be
+    exact.  No sampling: the centroid is right to rounding (about 1e-15).
+    Otherwise ``exact`` is a vectorized adaptive Gauss-Legendre quadrature whose
+    tolerance gives centroids accurate to about 1e-11 of the output range.
+``linspace:N``
+    ``N`` samples including both ends, ``sum(mu x) / sum(mu)`` (MATLAB's
+    ``evalfis`` uses ``N = 101``).
+``midpoint:N``
+    Midpoints of ``N`` equal divisions (fuzzylite's scheme, ``N = 1000``).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from ._typing import FloatArray, IntArray
+from .errors import ParameterError
+
+__all__ = [
+    "AdaptivePieces",
+    "ExactPieces",
+    "Integration",
+    "parse_integration",
+]
+
+QUADRATURE_RELATIVE_TOLERANCE = 1e-12
+"""Adaptive quadrature: accepted error of each area/moment integral, relative to the
+total area, per unit of the (normalised) universe.  Gives centroids to ~1e-11 of the range."""
+
+QUADRATURE_MAX_LEVELS = 48
+"""Adaptive quadrature: bisections of one panel at most (2**-48 of the range is below rounding)."""
+
+_GAUSS_ORDER_ADAPTIVE = 8
+"""Adaptive quadrature: Gauss-Legendre points per panel (exact for degree-15 polynomials)."""
+
+
+@dataclass(frozen=True)
+class Integration:
+    """A parsed integration scheme.
+
+    Attributes
+    ----------
+    kind
+        ``"exact"``, ``"linspace"`` or ``"midpoint"``.
+    samples
+        Number of samples of a sampled scheme (0 for ``exact``).
+    """
+
+    kind: Literal["exact", "linspace", "midpoint"]
+    samples: int = 0
+
+    def __str__(self) -> str:
+        return self.kind if self.kind == "exact" else f"{self.kind}:{self.samples}"
+
+    def nodes(self, low: float, high: float) -> FloatArray:
+        """Sample points of a sampled scheme on ``[low, high]``, shape ``(samples,)``."""
+        if self.kind == "linspace":
+            return np.linspace(low, high, self.samples)
+        if self.kind == "midpoint":
+            dx = (high - low) / self.samples
+            return low + (np.arange(self.samples) + 0.5) * dx
+        raise ValueError("the exact scheme has no fixed nodes")
+
+
+def parse_integration(text: str | Integration) -> Integration:
+    """Parse ``"exact"``, ``"linspace:N"`` or ``"midpoint:N"``.
+
+    Raises
+    ------
+    ParameterError
+        On anything else, or a sample count that is too small.
+    """
+    if isinstance(text, Integration):
+        return text
+    spec = str(text).strip().lower()
+    if spec == "exact":
+        return Integration("exact")
+    kind, _, count = spec.partition(":")
+    if kind in ("linspace", "midpoint") and count.strip().isdigit():
+        samples = int(count)
+        minimum = 2 if kind == "linspace" else 1
+        if samples < minimum:
+            raise ParameterError(f"integration '{text}': expected at least {minimum} samples, but got {samples}")
+        return Integration(kind, samples)  # type: ignore[arg-type]
+    raise ParameterError(f"integration must be 'exact', 'linspace:N' or 'midpoint:N', but got {text!r}")
+
+
+# --------------------------------------------------------------------------------------
+# Aggregated set: f(x) for each row, given per-row activation levels.
+# --------------------------------------------------------------------------------------
+
+AggregatedFunction = Callable[[FloatArray, FloatArray], FloatArray]
+
+
+def _leggauss(order: int) -> tuple[FloatArray, FloatArray]:
+    """Gauss-Legendre nodes and weights on [-1, 1] (numpy's, typed)."""
+    nodes, weights = np.polynomial.legendre.leggauss(order)  # type: ignore[no-untyped-call]
+    return np.asarray(nodes, dtype=np.float64), np.asarray(weights, dtype=np.float64)
+
+
+"""``f(x, levels)``: x of shape (n, m), levels of shape (n, C) -> aggregated degrees (n, m)."""
+
+
+# --------------------------------------------------------------------------------------
+# Exact piecewise-polynomial integration.
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A linear piece of an output term from ``(x0, y0)`` to ``(x1, y1)``, ``x0 < x1``."""
+
+    term: int
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+    def at(self, x: float) -> float:
+        """The line's value at ``x`` (interpolation between the ends: stable for steep pieces)."""
+        return self.y0 + (x - self.x0) / (self.x1 - self.x0) * (self.y1 - self.y0)
+
+
+def term_segments(xs: FloatArray, ys: FloatArray, low: float, high: float, term: int) -> list[Segment]:
+    """Linear pieces of a piecewise-linear function restricted to ``[low, high]``.
+
+    ``xs, ys`` are vertices (``xs`` non-decreasing; end values continue outside).
+    Pieces where the function is 0 throughout are dropped.
+    """
+    px = [min(low, float(xs[0])), *xs.tolist(), max(high, float(xs[-1]))]
+    py = [float(ys[0]), *ys.tolist(), float(ys[-1])]
+    pieces: list[Segment] = []
+    for x0, y0, x1, y1 in zip(px[:-1], py[:-1], px[1:], py[1:], strict=True):
+        if not x1 > x0:
+            continue
+        whole = Segment(term, x0, y0, x1, y1)
+        a, b = max(x0, low), min(x1, high)
+        if not b > a:
+            continue
+        ya, yb = whole.at(a), whole.at(b)
+        if ya == 0.0 and yb == 0.0:
+            continue
+        pieces.append(Segment(term, a, ya, b, yb))
+    return pieces
+
+
+@dataclass
+class ExactPlan:
+    """Everything about the exact integration of one output that does not depend on the inputs.
+
+    Built once per output by :func:`plan_exact`.  Breakpoints that depend on the
+    activations are written in the endpoint form ``x0 + (h - y0) * ratio``, which stays
+    accurate for pieces of any steepness.
+    """
+
+    low: float
+    high: float
+    fixed: FloatArray
+    """(F,) breakpoints independent of the inputs (vertices, universe ends, line crossings)."""
+    level_x0: FloatArray
+    level_y0: FloatArray
+    level_ratio: FloatArray
+    level_low: FloatArray
+    level_high: FloatArray
+    level_contribution: IntArray
+    """(L,) a segment reaching the level of a contribution: x = x0 + (h - y0) (x1 - x0) / (y1 - y0),
+    clamped to [x0 + ulp, x1 - ulp] (see :func:`integrate_exact`)."""
+    cross_lo: FloatArray
+    cross_hi: FloatArray
+    cross_values: tuple[FloatArray, FloatArray, FloatArray, FloatArray]
+    cross_contribution: tuple[IntArray, IntArray]
+    """(P,) two scaled segments on a common [lo, hi] (product implication, max aggregation):
+    values of segment a at lo and hi, of segment b at lo and hi."""
+    gauss_nodes: FloatArray
+    gauss_weights: FloatArray
+    """Gauss-Legendre rule on [0, 1] exact for the pieces' polynomial degree."""
+    degree: int
+    """Polynomial degree of the aggregated set on each piece."""
+    jumps: bool
+    """Whether an output term has a vertical side inside the universe."""
+
+
+def _support(segments: list[Segment]) -> tuple[float, float]:
+    return min(s.x0 for s in segments), max(s.x1 for s in segments)
+
+
+def _linear_root(lo: float, hi: float, d_lo: float, d_hi: float) -> float | None:
+    """Root in (lo, hi) of the line through (lo, d_lo) and (hi, d_hi), if it crosses zero."""
+    if (d_lo < 0.0 < d_hi) or (d_hi < 0.0 < d_lo):
+        return lo + (hi - lo) * d_lo / (d_lo - d_hi)
+    return None
+
+
+def plan_exact(
+    contribution_terms: list[int],
+    segments_of_term: dict[int, list[Segment]],
+    vertices_of_term: dict[int, tuple[FloatArray, FloatArray]],
+    low: float,
+    high: float,
+    *,
+    implication: str,
+    aggregation: str,
+) -> ExactPlan:
+    """Plan the exact integration of ``AGG_c IMP(h_c, mu_{t_c}(x))`` over ``[low, high]``.
+
+    Parameters
+    ----------
+    contribution_terms
+        Output-term index of each contribution ``c`` (a rule, or a term whose rules
+        were merged under max aggregation).
+    segments_of_term, vertices_of_term
+        Linear pieces and vertices of every output term used.
+    implication
+        ``"minimum"`` or ``"product"``.
+    aggregation
+        ``"maximum"``, ``"sum"`` or ``"probabilistic_sum"``.
+    """
+    fixed: list[float] = [low, high]
+    jumps = False
+    for term in set(contribution_terms):
+        xs, ys = vertices_of_term[term]
+        fixed.extend(float(x) for x in xs if low <= x <= high)
+        repeated = (xs[1:] == xs[:-1]) & (ys[1:] != ys[:-1]) & (xs[1:] > low) & (xs[1:] < high)
+        jumps = jumps or bool(repeated.any())
+
+    all_segments = [(c, s) for c, t in enumerate(contribution_terms) for s in segments_of_term[t]]
+    supports = {t: _support(segments_of_term[t]) for t in set(contribution_terms) if segments_of_term[t]}
+
+    level: list[tuple[float, float, float, float, int]] = []
+    if implication == "minimum":
+        for own, seg in all_segments:
+            if seg.y1 == seg.y0:
+                continue
+            others = range(len(contribution_terms)) if aggregation == "maximum" else [own]
+            for c in others:
+                t = contribution_terms[c]
+                if t not in supports:
+                    continue
+                s_lo, s_hi = supports[t]
+                if max(seg.x0, s_lo) < min(seg.x1, s_hi):
+                    ratio = (seg.x1 - seg.x0) / (seg.y1 - seg.y0)
+                    level.append((seg.x0, seg.y0, ratio, seg.x1, c))
+
+    cross: list[tuple[float, float, float, float, float, float, int, int]] = []
+    if aggregation == "maximum":
+        for i, (ca, sa) in enumerate(all_segments):
+            for cb, sb in all_segments[i + 1 :]:
+                if ca == cb:
+                    continue
+                lo, hi = max(sa.x0, sb.x0), min(sa.x1, sb.x1)
+                if not lo < hi:
+                    continue
+                values = (sa.at(lo), sa.at(hi), sb.at(lo), sb.at(hi))
+                if implication == "minimum":
+                    root = _linear_root(lo, hi, values[0] - values[2], values[1] - values[3])
+                    if root is not None:
+                        fixed.append(root)
+                else:
+                    cross.append((lo, hi, *values, ca, cb))
+
+    if aggregation == "probabilistic_sum":
+        degree = _max_overlap([supports[t] for t in contribution_terms if t in supports])
+    else:
+        degree = 1
+    # x * f has degree degree + 1; an n-point Gauss rule is exact up to degree 2n - 1.
+    order = max(2, math.ceil((degree + 2) / 2))
+    g_nodes, g_weights = _leggauss(order)
+
+    def col(values: list[float]) -> FloatArray:
+        return np.asarray(values, dtype=np.float64)
+
+    return ExactPlan(
+        low=low,
+        high=high,
+        fixed=np.unique(np.clip(col(fixed), low, high)),
+        level_x0=col([v[0] for v in level]),
+        level_y0=col([v[1] for v in level]),
+        level_ratio=col([v[2] for v in level]),
+        level_low=np.nextafter(col([v[0] for v in level]), np.inf),
+        level_high=np.nextafter(col([v[3] for v in level]), -np.inf),
+        level_contribution=np.asarray([v[4] for v in level], dtype=np.intp),
+        cross_lo=col([v[0] for v in cross]),
+        cross_hi=col([v[1] for v in cross]),
+        cross_values=(
+            col([v[2] for v in cross]),
+            col([v[3] for v in cross]),
+            col([v[4] for v in cross]),
+            col([v[5] for v in cross]),
+        ),
+        cross_contribution=(
+            np.asarray([v[6] for v in cross], dtype=np.intp),
+            np.asarray([v[7] for v in cross], dtype=np.intp),
+        ),
+        gauss_nodes=(g_nodes + 1.0) / 2.0,
+        gauss_weights=g_weights / 2.0,
+        degree=degree,
+        jumps=jumps,
+    )
+
+
+def _max_overlap(intervals: list[tuple[float, float]]) -> int:
+    events = sorted([(lo, 1) for lo, _ in intervals] + [(hi, -1) for _, hi in intervals], key=lambda e: (e[0], e[1]))
+    best = current = 0
+    for _, step in events:
+        current += step
+        best = max(best, current)
+    return max(best, 1)
+
+
+@dataclass(slots=True)
+class ExactPieces:
+    """The aggregated set of each row, cut into pieces on which it is a polynomial.
+
+    Attributes
+    ----------
+    left, right : ndarray, shape (n, K)
+        Piece ends, sorted; zero-width pieces are harmless.
+    degree : int
+        Polynomial degree of ``f`` on a piece.
+    f_left, f_right : ndarray, shape (n, K), or None
+        For ``degree == 1``: the limits of ``f`` at the piece ends (a jump has
+        different limits on either side).  ``None`` for higher degrees.
+    function, levels, order
+        The aggregated set, the activation levels (n, C) and the Gauss order, for
+        defuzzifiers that must integrate over part of a piece.
+    """
+
+    left: FloatArray
+    right: FloatArray
+    degree: int
+    f_left: FloatArray | None
+    f_right: FloatArray | None
+    function: AggregatedFunction
+    levels: FloatArray
+    order: int
+    gauss_area: FloatArray | None = None
+    gauss_moment: FloatArray | None = None
+
+    @property
+    def area(self) -> FloatArray:
+        """Integral of ``f`` over each piece, shape (n, K) (exact)."""
+        if self.gauss_area is not None:
+            return self.gauss_area
+        assert self.f_left is not None and self.f_right is not None
+        result: FloatArray = 0.5 * (self.right - self.left) * (self.f_left + self.f_right)
+        return result
+
+    @property
+    def moment(self) -> FloatArray:
+        """Integral of ``x f`` over each piece, shape (n, K) (exact)."""
+        if self.gauss_moment is not None:
+            return self.gauss_moment
+        return self._moment_sixfold() / 6.0
+
+    def _moment_sixfold(self) -> FloatArray:
+        # ∫ x f over a linear piece = w/6 [f_l (2a + b) + f_r (a + 2b)] = w/6 [(f_l + f_r)(a + b) + f_l a + f_r b].
+        assert self.f_left is not None and self.f_right is not None
+        a, b = self.left, self.right
+        moment = (self.f_left + self.f_right) * (a + b)
+        moment += self.f_left * a
+        moment += self.f_right * b
+        moment *= b - a
+        return moment
+
+    def totals(self) -> tuple[FloatArray, FloatArray]:
+        """``(∫ f, ∫ x f)`` per row, shape (n,) each, with as few operations as possible."""
+        if self.gauss_area is not None and self.gauss_moment is not None:
+            return self.gauss_area.sum(axis=1), self.gauss_moment.sum(axis=1)
+        assert self.f_left is not None and self.f_right is not None
+        width = self.right - self.left
+        area: FloatArray = (width * (self.f_left + self.f_right)).sum(axis=1)
+        area *= 0.5
+        moment: FloatArray = self._moment_sixfold().sum(axis=1)
+        moment /= 6.0
+        return area, moment
+
+
+def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFunction) -> ExactPieces:
+    """Cut each row's aggregated set at its breakpoints and integrate the pieces.
+
+    Parameters
+    ----------
+    plan
+        From :func:`plan_exact`.
+    levels : ndarray, shape (n, C)
+        Activation level of each contribution.
+    function
+        The aggregated set ``f(x, levels)``.
+    """
+    n = levels.shape[0]
+    n_fixed = plan.fixed.size
+    n_level = plan.level_contribution.size
+    n_cross = plan.cross_contribution[0].size
+    breaks = np.empty((n, n_fixed + n_level + n_cross))
+    breaks[:, :n_fixed] = plan.fixed
+    if n_level:
+        # A clip point outside its segment is moved to within one ulp of the segment's end (a
+        # vertex already): the piece between them is linear and changes nothing.  A clip point
+        # that rounds onto its vertex (a level within an ulp of the vertex's degree) is kept one
+        # ulp inside: on the vertex it would leave a sub-ulp kink inside the next piece and the
+        # trapezoid rule would miss up to half of a thin slab; one ulp in, the error is below
+        # ulp x level.
+        view = breaks[:, n_fixed : n_fixed + n_level]
+        np.subtract(levels.take(plan.level_contribution, axis=1), plan.level_y0, out=view)
+        view *= plan.level_ratio
+        view += plan.level_x0
+        np.maximum(view, plan.level_low, out=view)
+        np.minimum(view, plan.level_high, out=view)
+    if n_cross:
+        ha = levels[:, plan.cross_contribution[0]]
+        hb = levels[:, plan.cross_contribution[1]]
+        a_lo, a_hi, b_lo, b_hi = plan.cross_values
+        d_lo = ha * a_lo - hb * b_lo
+        d_hi = ha * a_hi - hb * b_hi
+        crosses = d_lo * d_hi < 0.0
+        fraction = np.divide(d_lo, d_lo - d_hi, out=np.zeros_like(d_lo), where=crosses)
+        x = plan.cross_lo + (plan.cross_hi - plan.cross_lo) * fraction
+        # As for clip points: keep a crossing at least one ulp inside its range.
+        breaks[:, n_fixed + n_level :] = np.clip(
+            x, np.nextafter(plan.cross_lo, np.inf), np.nextafter(plan.cross_hi, -np.inf)
+        )
+    if n_level or n_cross:
+        breaks.sort(axis=1)
+    left, right = breaks[:, :-1], breaks[:, 1:]
+    width = right - left
+    if plan.degree == 1 and not plan.jumps:
+        values = function(breaks, levels)
+        f_left, f_right = values[:, :-1], values[:, 1:]
+    elif plan.degree == 1:
+        # Jumps: the limits at the ends come from the line through two interior Gauss nodes.
+        nodes = left[..., None] + width[..., None] * plan.gauss_nodes
+        values = function(nodes.reshape(n, -1), levels).reshape(nodes.shape)
+        x1, x2 = nodes[..., 0], nodes[..., 1]
+        y1, y2 = values[..., 0], values[..., 1]
+        positive = width > 0
+        slope = np.zeros_like(width)
+        np.divide(y2 - y1, x2 - x1, out=slope, where=positive)
+        f_left = np.where(positive, y1 + slope * (left - x1), 0.0)
+        f_right = np.where(positive, y1 + slope * (right - x1), 0.0)
+    else:
+        nodes = left[..., None] + width[..., None] * plan.gauss_nodes
+        values = function(nodes.reshape(n, -1), levels).reshape(nodes.shape)
+        weighted = values * plan.gauss_weights
+        area = weighted.sum(axis=-1) * width
+        moment = (weighted * nodes).sum(axis=-1) * width
+        return ExactPieces(left, right, plan.degree, None, None, function, levels, plan.gauss_nodes.size, area, moment)
+    return ExactPieces(left, right, 1, f_left, f_right, function, levels, plan.gauss_nodes.size)
+
+
+# --------------------------------------------------------------------------------------
+# Adaptive quadrature (terms that are not piecewise linear).
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class AdaptivePieces:
+    """Converged panels of the adaptive quadrature, all rows together.
+
+    Attributes
+    ----------
+    row : ndarray of int, shape (P,)
+        Row of each panel.
+    left, right : ndarray, shape (P,)
+    area, moment : ndarray, shape (P,)
+    n_rows : int
+    """
+
+    row: IntArray
+    left: FloatArray
+    right: FloatArray
+    area: FloatArray
+    moment: FloatArray
+    n_rows: int
+    function: AggregatedFunction
+    levels: FloatArray
+
+
+SMOOTH_SCAN_POINTS = 8193
+"""Smooth terms: samples of the universe scanned for extrema and crossings when a system is built."""
+
+LEVEL_BISECTIONS = 64
+"""Smooth terms: bisection steps locating where a term reaches an activation level (below rounding)."""
+
+
+@dataclass
+class SmoothPlan:
+    """Kinks of an aggregated set of smooth terms, for the adaptive quadrature.
+
+    The aggregated set ``AGG_c IMP(h_c, mu_c(x))`` is smooth except where a term is
+    not (its characteristic points), at crossings of two terms (fixed) and where a
+    term reaches an activation level (per row).  Splitting at all of them first
+    leaves only smooth panels to the adaptive rule, which then converges reliably.
+    """
+
+    low: float
+    high: float
+    fixed: FloatArray
+    """(F,) universe ends, characteristic points, extrema of every term, term crossings."""
+    piece_left: FloatArray
+    piece_right: FloatArray
+    piece_term: IntArray
+    """(P,) monotone pieces of the contribution terms (term = contribution position)."""
+    pair_piece: IntArray
+    pair_contribution: IntArray
+    """(Q,) a piece of a term meeting the level of a contribution."""
+
+
+def _refine_extremum(f: Callable[[FloatArray], FloatArray], a: float, b: float, sign: float) -> float:
+    """Golden-section search for a maximum (sign=1) or minimum (sign=-1) of f on [a, b]."""
+    ratio = (math.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(80):
+        c = b - ratio * (b - a)
+        d = a + ratio * (b - a)
+        if sign * float(f(np.array([c]))[0]) >= sign * float(f(np.array([d]))[0]):
+            b = d
+        else:
+            a = c
+    return 0.5 * (a + b)
+
+
+def _crossings(g: Callable[[FloatArray], FloatArray], grid: FloatArray) -> list[float]:
+    """Roots of g on the grid's sign changes, refined by bisection."""
+    values = g(grid)
+    roots = []
+    for k in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0):
+        a, b = float(grid[k]), float(grid[k + 1])
+        ga = float(values[k])
+        for _ in range(LEVEL_BISECTIONS):
+            mid = 0.5 * (a + b)
+            gm = float(g(np.array([mid]))[0])
+            if (gm < 0) == (ga < 0):
+                a, ga = mid, gm
+            else:
+                b = mid
+        roots.append(0.5 * (a + b))
+    return roots
+
+
+def plan_smooth(
+    contribution_terms: list[int],
+    functions: Sequence[Callable[[FloatArray], FloatArray]],
+    characteristic: list[tuple[float, ...]],
+    low: float,
+    high: float,
+    *,
+    aggregation: str,
+) -> SmoothPlan:
+    """Find, once, the kinks of an aggregated set of smooth terms that do not depend on the inputs.
+
+    Parameters
+    ----------
+    contribution_terms
+        Term position of each contribution.
+    functions
+        Membership function of each term position (vectorized).
+    characteristic
+        Characteristic points of each term position.
+    """
+    grid = np.linspace(low, high, SMOOTH_SCAN_POINTS)
+    fixed: list[float] = [low, high]
+    pieces: list[tuple[float, float, int]] = []
+    for t, f in enumerate(functions):
+        points = {low, high, *(p for p in characteristic[t] if low < p < high)}
+        values = f(grid)
+        slope = np.sign(np.diff(values))
+        # Extrema: where the sampled slope changes sign (ignoring flat stretches).
+        nonzero = np.flatnonzero(slope)
+        for i, j in itertools.pairwise(nonzero):
+            if slope[i] != slope[j]:
+                points.add(_refine_extremum(f, float(grid[i]), float(grid[j + 1]), float(slope[i])))
+        ordered = sorted(points)
+        fixed.extend(ordered)
+        pieces.extend((a, b, t) for a, b in itertools.pairwise(ordered) if b > a)
+    if aggregation == "maximum":
+        for t, f in enumerate(functions):
+            for u in range(t + 1, len(functions)):
+
+                def gap(
+                    x: FloatArray,
+                    f: Callable[[FloatArray], FloatArray] = f,
+                    g: Callable[[FloatArray], FloatArray] = functions[u],
+                ) -> FloatArray:
+                    return f(x) - g(x)
+
+                fixed.extend(_crossings(gap, grid))
+    pairs = [
+        (p, c)
+        for p, (_, _, t) in enumerate(pieces)
+        for c, ct in enumerate(contribution_terms)
+        if aggregation == "maximum" or ct == t
+    ]
+    return SmoothPlan(
+        low=low,
+        high=high,
+        fixed=np.unique(np.clip(np.asarray(fixed, dtype=np.float64), low, high)),
+        piece_left=np.array([a for a, _, _ in pieces]),
+        piece_right=np.array([b for _, b, _ in pieces]),
+        piece_term=np.array([t for _, _, t in pieces], dtype=np.intp),
+        pair_piece=np.array([p for p, _ in pairs], dtype=np.intp),
+        pair_contribution=np.array([c for _, c in pairs], dtype=np.intp),
+    )
+
+
+def smooth_breaks(
+    plan: SmoothPlan, levels: FloatArray, functions: Sequence[Callable[[FloatArray], FloatArray]]
+) -> FloatArray:
+    """Per-row kinks: the fixed ones and where each term reaches each activation level.
+
+    Returns
+    -------
+    ndarray, shape (n, F + Q)
+        Sorted; a pair without a crossing contributes its piece's left end (a duplicate).
+    """
+    n = levels.shape[0]
+    out = np.empty((n, plan.fixed.size + plan.pair_piece.size))
+    out[:, : plan.fixed.size] = plan.fixed
+    terms = plan.piece_term[plan.pair_piece]
+    for t, f in enumerate(functions):
+        select = np.flatnonzero(terms == t)
+        if not select.size:
+            continue
+        pieces = plan.pair_piece[select]
+        a = np.broadcast_to(plan.piece_left[pieces], (n, select.size)).copy()
+        b = np.broadcast_to(plan.piece_right[pieces], (n, select.size)).copy()
+        h = levels[:, plan.pair_contribution[select]]
+        fa, fb = f(a), f(b)
+        inside = (np.minimum(fa, fb) < h) & (h < np.maximum(fa, fb))
+        rising = fb > fa
+        for _ in range(LEVEL_BISECTIONS):
+            mid = 0.5 * (a + b)
+            below = f(mid) < h
+            go_right = below == rising
+            a = np.where(go_right, mid, a)
+            b = np.where(go_right, b, mid)
+        out[:, plan.fixed.size + select] = np.where(inside, 0.5 * (a + b), plan.piece_left[pieces])
+    out.sort(axis=1)
+    return out
+
+
+def integrate_adaptive(
+    levels: FloatArray,
+    function: AggregatedFunction,
+    breaks: FloatArray,
+    low: float,
+    high: float,
+) -> AdaptivePieces:
+    """Integrate ``f`` and ``x f`` per row by vectorized adaptive Gauss-Legendre quadrature.
+
+    Each panel is integrated once whole and once as two halves; a panel is accepted
+    when the two agree within :data:`QUADRATURE_RELATIVE_TOLERANCE` (relative to the
+    row's area, per unit of normalised width), otherwise both halves go on.  All
+    panels of all rows are processed together in flat arrays.
+
+    Parameters
+    ----------
+    levels : ndarray, shape (n, C)
+    function
+        ``f(x, levels)``.
+    breaks : ndarray, shape (n, B)
+        Sorted initial panel boundaries of each row (its kinks, see :func:`smooth_breaks`).
+    """
+    n = levels.shape[0]
+    g_nodes, g_weights = _leggauss(_GAUSS_ORDER_ADAPTIVE)
+    g_nodes = (g_nodes + 1.0) / 2.0
+    g_weights = g_weights / 2.0
+    mid, half = 0.5 * (low + high), 0.5 * (high - low)
+    # Each row's kinks plus a uniform grid, as panels; zero-width panels dropped.
+    uniform = np.broadcast_to(np.linspace(low, high, 17), (n, 17))
+    edges = np.sort(np.concatenate([breaks, uniform], axis=1), axis=1)
+    keep = edges[:, 1:] > edges[:, :-1]
+    rows = np.nonzero(keep)[0]
+    left = edges[:, :-1][keep]
+    right = edges[:, 1:][keep]
+
+    def panel(r: IntArray, a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+        x = a[:, None] + (b - a)[:, None] * g_nodes
+        y = function(x, levels[r])
+        w = y * g_weights
+        return w.sum(axis=1) * (b - a), (w * ((x - mid) / half)).sum(axis=1) * (b - a)
+
+    whole_area, whole_moment = panel(rows, left, right)
+    scale = np.bincount(rows, weights=whole_area, minlength=n)
+    done_rows: list[IntArray] = []
+    done_left: list[FloatArray] = []
+    done_right: list[FloatArray] = []
+    done_area: list[FloatArray] = []
+    done_moment: list[FloatArray] = []
+    for level in range(QUADRATURE_MAX_LEVELS + 1):
+        middle = 0.5 * (left + right)
+        area_l, moment_l = panel(rows, left, middle)
+        area_r, moment_r = panel(rows, middle, right)
+        area2, moment2 = area_l + area_r, moment_l + moment_r
+        error = np.maximum(np.abs(area2 - whole_area), np.abs(moment2 - whole_moment))
+        allowed = QUADRATURE_RELATIVE_TOLERANCE * scale[rows] * (right - left) / (high - low)
+        accept = error <= allowed
+        if level == QUADRATURE_MAX_LEVELS:
+            accept[:] = True
+        done_rows.append(rows[accept])
+        done_left.append(left[accept])
+        done_right.append(right[accept])
+        done_area.append(area2[accept])
+        done_moment.append(moment2[accept])
+        go = ~accept
+        if not go.any():
+            break
+        rows = np.concatenate([rows[go], rows[go]])
+        left, right = np.concatenate([left[go], middle[go]]), np.concatenate([middle[go], right[go]])
+        whole_area = np.concatenate([area_l[go], area_r[go]])
+        whole_moment = np.concatenate([moment_l[go], moment_r[go]])
+    row = np.concatenate(done_rows)
+    a = np.concatenate(done_left)
+    order = np.lexsort((a, row))
+    area = np.concatenate(done_area)[order]
+    moment_normalised = np.concatenate(done_moment)[order]
+    return AdaptivePieces(
+        row=row[order],
+        left=a[order],
+        right=np.concatenate(done_right)[order],
+        area=area,
+        moment=mid * area + half * moment_normalised,
+        n_rows=n,
+        function=function,
+        levels=levels,
+    )
+
+
+def gauss_integral(
+    function: AggregatedFunction, levels: FloatArray, a: FloatArray, b: FloatArray, order: int
+) -> FloatArray:
+    """Integral of ``f`` over ``[a, b]`` per row with an ``order``-point Gauss rule.
+
+    Parameters
+    ----------
+    levels : ndarray, shape (n, C)
+    a, b : ndarray, shape (n,)
+    """
+    g_nodes, g_weights = _leggauss(order)
+    x = a[:, None] + (b - a)[:, None] * (g_nodes + 1.0) / 2.0
+    y = function(x, levels)
+    result: FloatArray = (y * g_weights / 2.0).sum(axis=1) * (b - a)
+    return result

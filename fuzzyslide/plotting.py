@@ -1,0 +1,96 @@
+"""Plots (matplotlib, imported only when a plot is made; the Agg backend, files only)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .engine import MamdaniSystem
+
+__all__ = ["plot_surface", "plot_terms", "save_figure"]
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(figure: Any, path: str | os.PathLike[str]) -> Path:
+    """Save a figure as PNG atomically (a temporary file in the same folder, then a rename)."""
+    target = Path(path)
+    handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".png", dir=target.parent or ".")
+    os.close(handle)
+    try:
+        figure.savefig(temporary, dpi=120, format="png")
+        os.replace(temporary, target)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    finally:
+        _pyplot().close(figure)
+    return target
+
+
+def plot_terms(system: MamdaniSystem, path: str | os.PathLike[str], *, samples: int = 801) -> Path:
+    """Membership functions of every variable, one panel per variable, as a PNG."""
+    plt = _pyplot()
+    variables = [*system.inputs, *system.outputs]
+    figure, axes = plt.subplots(len(variables), 1, figsize=(7, 2.2 * len(variables)), squeeze=False)
+    for ax, v in zip(axes[:, 0], variables, strict=True):
+        x = np.linspace(v.low, v.high, samples)
+        for name, mf in v.terms:
+            ax.plot(x, mf(x), label=name)
+        ax.set_title(v.name)
+        ax.set_ylim(-0.02, 1.05)
+        ax.legend(ncol=min(len(v.terms), 6), fontsize="small", loc="upper right")
+    figure.tight_layout()
+    return save_figure(figure, path)
+
+
+def plot_surface(
+    system: MamdaniSystem,
+    path: str | os.PathLike[str],
+    *,
+    output: str | None = None,
+    grid: int = 101,
+    integration: str | None = None,
+) -> Path:
+    """Control surface of a two-input system: 3-D view and heat map with contour lines.
+
+    Raises
+    ------
+    ValueError
+        If the system does not have exactly two inputs.
+    """
+    if len(system.inputs) != 2:
+        raise ValueError(f"a control surface needs exactly two inputs, but the system has {len(system.inputs)}")
+    plt = _pyplot()
+    name = output or system.output_names[0]
+    row, column = system.inputs
+    xs = np.linspace(row.low, row.high, grid)
+    ys = np.linspace(column.low, column.high, grid)
+    grid_x, grid_y = np.meshgrid(xs, ys, indexing="ij")
+    values = system.evaluate({row.name: grid_x, column.name: grid_y}, integration=integration)[name]
+    figure = plt.figure(figsize=(12, 5))
+    ax3 = figure.add_subplot(1, 2, 1, projection="3d")
+    ax3.plot_surface(grid_x, grid_y, values, cmap="viridis", linewidth=0)
+    ax3.set_xlabel(row.name)
+    ax3.set_ylabel(column.name)
+    ax3.set_zlabel(name)
+    ax = figure.add_subplot(1, 2, 2)
+    mesh = ax.pcolormesh(grid_x, grid_y, values, cmap="viridis", shading="auto")
+    ax.contour(grid_x, grid_y, values, levels=15, colors="k", linewidths=0.5)
+    ax.set_xlabel(row.name)
+    ax.set_ylabel(column.name)
+    figure.colorbar(mesh, ax=ax, label=name)
+    figure.suptitle(f"{system.name or 'system'}: {name}({row.name}, {column.name})")
+    figure.tight_layout()
+    return save_figure(figure, path)

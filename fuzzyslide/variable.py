@@ -1,0 +1,245 @@
+"""Linguistic variables: a universe ``[low, high]`` and ordered, named terms."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from ._typing import ArrayLike, FloatArray
+from .errors import EvaluationError, ParameterError, UnknownNameError
+from .membership import MembershipFunction
+
+__all__ = ["InputVariable", "LinguisticVariable", "OutOfRange", "OutputVariable", "triangular_partition"]
+
+OutOfRange = Literal["clip", "raise", "none"]
+"""Policy for input values outside the universe.
+
+``clip``
+    Treat the value as the nearest bound (what a saturating controller needs).
+``raise``
+    Raise :class:`~fuzzyslide.errors.EvaluationError`.
+``none``
+    Evaluate the memberships at the raw value.
+"""
+
+_POLICIES: tuple[str, ...] = ("clip", "raise", "none")
+
+
+def _terms_tuple(
+    owner: str, terms: Mapping[str, MembershipFunction] | Iterable[tuple[str, MembershipFunction]]
+) -> tuple[tuple[str, MembershipFunction], ...]:
+    """The terms as a tuple of pairs, checked: non-empty distinct names, membership functions."""
+    items = tuple(terms.items()) if isinstance(terms, Mapping) else tuple(terms)
+    seen: set[str] = set()
+    for name, mf in items:
+        if not isinstance(name, str) or not name:
+            raise ParameterError(f"variable '{owner}': a term name must be a non-empty string, but got {name!r}")
+        if name in seen:
+            raise ParameterError(f"variable '{owner}': duplicate term '{name}'")
+        if not isinstance(mf, MembershipFunction):
+            raise ParameterError(
+                f"variable '{owner}': term '{name}' must be a MembershipFunction, but got {type(mf).__name__}"
+            )
+        seen.add(name)
+    return items
+
+
+TermsLike = Mapping[str, MembershipFunction] | Iterable[tuple[str, MembershipFunction]]
+"""Terms as a mapping name -> function, or as a sequence of pairs, in order."""
+
+
+def _bound(owner: str, name: str, value: object) -> float:
+    try:
+        number = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ParameterError(f"variable '{owner}': '{name}' must be a number, but got {value!r}") from None
+    if not math.isfinite(number):
+        raise ParameterError(f"variable '{owner}': '{name}' must be finite, but got {number}")
+    return number
+
+
+@dataclass(frozen=True, init=False)
+class LinguisticVariable:
+    """A variable with a universe and ordered terms.
+
+    Parameters
+    ----------
+    name
+        Variable name (an identifier: it is used in rule statements).
+    low, high
+        The universe ``[low, high]``, ``low < high``.
+    terms
+        Mapping (or sequence of pairs) term name -> membership function, in order.
+    """
+
+    name: str
+    low: float
+    high: float
+    terms: tuple[tuple[str, MembershipFunction], ...]
+
+    def __init__(self, name: str, low: float, high: float, terms: TermsLike = ()) -> None:
+        if not isinstance(name, str) or not name.isidentifier():
+            raise ParameterError(f"a variable name must be an identifier, but got {name!r}")
+        object.__setattr__(self, "name", name)
+        object.__setattr__(self, "low", _bound(name, "low", low))
+        object.__setattr__(self, "high", _bound(name, "high", high))
+        if not self.low < self.high:
+            raise ParameterError(f"variable '{name}': expected low < high, but got low={self.low}, high={self.high}")
+        object.__setattr__(self, "terms", _terms_tuple(name, terms))
+
+    @property
+    def term_names(self) -> tuple[str, ...]:
+        """Names of the terms, in order."""
+        return tuple(name for name, _ in self.terms)
+
+    def term(self, name: str) -> MembershipFunction:
+        """The membership function of term ``name``.
+
+        Raises
+        ------
+        UnknownNameError
+            If the variable has no such term.
+        """
+        for term_name, mf in self.terms:
+            if term_name == name:
+                return mf
+        raise UnknownNameError(
+            f"variable '{self.name}' has no term '{name}'; its terms are: {', '.join(self.term_names)}"
+        )
+
+    def index(self, name: str) -> int:
+        """Position of term ``name`` in the term order."""
+        names = self.term_names
+        if name not in names:
+            self.term(name)  # raises with the message
+        return names.index(name)
+
+    def fuzzify(self, x: ArrayLike) -> FloatArray:
+        """Degrees of every term at ``x`` (no range policy applied).
+
+        Parameters
+        ----------
+        x : array_like, shape (...)
+
+        Returns
+        -------
+        ndarray, shape (..., n_terms)
+        """
+        values = np.asarray(x, dtype=np.float64)
+        return np.stack([mf(values) for _, mf in self.terms], axis=-1)
+
+
+@dataclass(frozen=True, init=False)
+class InputVariable(LinguisticVariable):
+    """An input variable; ``out_of_range`` says what happens outside the universe.
+
+    NaN inputs give NaN outputs under ``clip`` and ``none``, and raise under ``raise``.
+    """
+
+    out_of_range: OutOfRange
+
+    def __init__(
+        self, name: str, low: float, high: float, terms: TermsLike = (), *, out_of_range: OutOfRange = "clip"
+    ) -> None:
+        super().__init__(name, low, high, terms)
+        if out_of_range not in _POLICIES:
+            raise ParameterError(
+                f"variable '{name}': out_of_range must be one of {', '.join(_POLICIES)}, but got {out_of_range!r}"
+            )
+        object.__setattr__(self, "out_of_range", out_of_range)
+
+    def prepare(self, x: FloatArray) -> FloatArray:
+        """Apply the range policy to raw input values.
+
+        Parameters
+        ----------
+        x : ndarray, shape (N,)
+
+        Returns
+        -------
+        ndarray, shape (N,)
+
+        Raises
+        ------
+        EvaluationError
+            Under ``raise``, if a value is NaN or outside ``[low, high]``.
+        """
+        if self.out_of_range == "clip":
+            return np.clip(x, self.low, self.high)
+        if self.out_of_range == "raise":
+            bad = np.isnan(x) | (x < self.low) | (x > self.high)
+            if bad.any():
+                first = int(np.flatnonzero(bad)[0])
+                raise EvaluationError(
+                    f"input '{self.name}' must lie in [{self.low}, {self.high}], but got "
+                    f"{x[first]} (at index {first}; {int(bad.sum())} values out of range)"
+                )
+        return x
+
+
+@dataclass(frozen=True, init=False)
+class OutputVariable(LinguisticVariable):
+    """An output variable.
+
+    Parameters
+    ----------
+    default
+        The output where no rule fires (NaN unless set).
+    defuzzifier, aggregation
+        Override the system's defaults for this output (``None``: use the system's).
+    """
+
+    default: float
+    defuzzifier: str | None
+    aggregation: str | None
+
+    def __init__(
+        self,
+        name: str,
+        low: float,
+        high: float,
+        terms: TermsLike = (),
+        *,
+        default: float = math.nan,
+        defuzzifier: str | None = None,
+        aggregation: str | None = None,
+    ) -> None:
+        super().__init__(name, low, high, terms)
+        try:
+            object.__setattr__(self, "default", float(default))
+        except (TypeError, ValueError):
+            raise ParameterError(f"variable '{name}': 'default' must be a number or nan, but got {default!r}") from None
+        object.__setattr__(self, "defuzzifier", defuzzifier)
+        object.__setattr__(self, "aggregation", aggregation)
+
+
+def triangular_partition(labels: Iterable[str], low: float, high: float) -> dict[str, MembershipFunction]:
+    """Uniform triangles: peaks evenly spaced from ``low`` to ``high``, feet at the
+    neighbouring peaks (the end triangles reach one spacing beyond the universe).
+
+    Parameters
+    ----------
+    labels
+        Term names in ascending order; at least two.
+
+    Returns
+    -------
+    dict of str to Triangle
+
+    Examples
+    --------
+    >>> triangular_partition(["N", "Z", "P"], -1, 1)["N"]
+    Triangle(height=1.0, left=-2.0, peak=-1.0, right=0.0)
+    """
+    from .membership import Triangle
+
+    names = list(labels)
+    if len(names) < 2:
+        raise ParameterError(f"a triangular partition needs at least 2 labels, but got {len(names)}")
+    peaks = np.linspace(low, high, len(names))
+    step = peaks[1] - peaks[0]
+    return {name: Triangle(float(p - step), float(p), float(p + step)) for name, p in zip(names, peaks, strict=True)}

@@ -1,0 +1,73 @@
+"""Hypothesis strategies for fuzzyslide objects."""
+
+from __future__ import annotations
+
+from hypothesis import strategies as st
+
+from fuzzyslide import (
+    InputVariable,
+    MamdaniSystem,
+    OutputVariable,
+    Trapezoid,
+    Triangle,
+)
+from fuzzyslide.membership import MembershipFunction
+
+finite = st.floats(min_value=-100.0, max_value=100.0, allow_nan=False, allow_infinity=False)
+degree = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
+
+
+@st.composite
+def triangles(draw: st.DrawFn, low: float = -1.0, high: float = 1.0) -> Triangle:
+    """Triangles whose support overlaps [low, high], vertical sides allowed."""
+    span = high - low
+    points = sorted(draw(st.lists(st.floats(low - 0.3 * span, high + 0.3 * span), min_size=3, max_size=3)))
+    if points[2] - points[0] < 1e-3 * span:
+        points[2] = points[0] + 0.1 * span
+    return Triangle(*points)
+
+
+@st.composite
+def trapezoids(draw: st.DrawFn, low: float = -1.0, high: float = 1.0) -> Trapezoid:
+    span = high - low
+    points = sorted(draw(st.lists(st.floats(low - 0.3 * span, high + 0.3 * span), min_size=4, max_size=4)))
+    if points[3] - points[0] < 1e-3 * span:
+        points[3] = points[0] + 0.1 * span
+    return Trapezoid(*points)
+
+
+def piecewise_terms(low: float = -1.0, high: float = 1.0) -> st.SearchStrategy[MembershipFunction]:
+    return st.one_of(triangles(low, high), trapezoids(low, high))
+
+
+@st.composite
+def two_input_systems(
+    draw: st.DrawFn,
+    *,
+    implication: str | None = None,
+    aggregation: str | None = None,
+    defuzzifier: str = "centroid",
+) -> MamdaniSystem:
+    """Random two-input, one-output systems with piecewise-linear terms on [-1, 1]."""
+    n_in = draw(st.integers(2, 4))
+    n_out = draw(st.integers(2, 5))
+    in_terms = {f"A{i}": draw(piecewise_terms()) for i in range(n_in)}
+    in_terms2 = {f"B{i}": draw(piecewise_terms()) for i in range(n_in)}
+    out_terms = {f"C{i}": draw(piecewise_terms()) for i in range(n_out)}
+    rules = []
+    for a in in_terms:
+        for b in in_terms2:
+            if draw(st.booleans()):
+                c = draw(st.sampled_from(sorted(out_terms)))
+                op = draw(st.sampled_from(["and", "or"]))
+                rules.append(f"if x is {a} {op} y is {b} then z is {c}")
+    if not rules:
+        rules.append(f"if x is A0 and y is B0 then z is {sorted(out_terms)[0]}")
+    return MamdaniSystem(
+        [InputVariable("x", -1, 1, in_terms), InputVariable("y", -1, 1, in_terms2)],
+        [OutputVariable("z", -1, 1, out_terms)],
+        rules,
+        implication=implication or draw(st.sampled_from(["minimum", "product"])),
+        aggregation=aggregation or draw(st.sampled_from(["maximum", "sum"])),
+        defuzzifier=defuzzifier,
+    )

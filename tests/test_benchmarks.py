@@ -1,0 +1,31 @@
+"""The benchmark script runs end to end (tiny sizes): it cannot rot. No timing is asserted."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.peer
+def test_benchmark_dry_run(tmp_path: Path) -> None:
+    out = tmp_path / "bench.json"
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "run.py"), "--quick", "--dry-run", "--no-pin", "--json", str(out)],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr
+    assert "| fuzzyslide (exact) |" in result.stdout
+    report = json.loads(out.read_text())
+    libraries = report["libraries"]
+    assert set(libraries) >= {"fuzzyslide (exact)", "pyfuzzylite (centroid 1000)", "simpful (1000 subdivisions)"}
+    # The benchmark's own accuracy column is computed, not assumed: exact against itself is 0.
+    assert libraries["fuzzyslide (exact)"]["max_abs_error_vs_exact"] == 0.0

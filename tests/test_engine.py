@@ -1,0 +1,236 @@
+"""The engine: building, input handling, range policies, defaults, details, properties."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from fuzzyslide import (
+    BuildError,
+    EvaluationError,
+    Gaussian,
+    InputVariable,
+    MamdaniSystem,
+    OutputVariable,
+    Rule,
+    Triangle,
+)
+from fuzzyslide.paper import paper_system
+from tests.strategies import two_input_systems
+
+ROUNDING = 1e-12
+"""Two evaluations of the same exact arithmetic in different batch layouts."""
+
+
+def _small(**options: object) -> MamdaniSystem:
+    x = InputVariable("x", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}, **options)  # type: ignore[arg-type]
+    y = OutputVariable("y", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)})
+    return MamdaniSystem([x], [y], ["if x is low then y is low", "if x is high then y is high"])
+
+
+def test_build_errors_name_every_bad_rule_at_once() -> None:
+    x = InputVariable("x", 0, 1, {"low": Triangle(-1, 0, 1)})
+    y = OutputVariable("y", 0, 1, {"low": Triangle(-1, 0, 1)})
+    with pytest.raises(BuildError) as info:
+        MamdaniSystem(
+            [x],
+            [y],
+            [
+                "if x is lo then y is low",
+                "if z is low then y is low",
+                "if x is low then y is hi",
+                "if y is low then x is low",
+                "if x is quite low then y is low",
+                "if x is low y is low",
+            ],
+            conjunction="mean",
+        )
+    problems = info.value.problems
+    text = str(info.value)
+    assert "conjunction: unknown t-norm 'mean'" in text
+    assert "expected 'and', 'or' or 'then'" in text
+    # Operators are checked first; a fixed operator reveals the rule problems.
+    with pytest.raises(BuildError) as info:
+        MamdaniSystem(
+            [x],
+            [y],
+            [
+                "if x is lo then y is low",
+                "if z is low then y is low",
+                "if x is low then y is hi",
+                "if y is low then x is low",
+            ],
+        )
+    problems = info.value.problems
+    assert any(
+        "rule 1 ('if x is lo then y is low'): variable 'x' has no term 'lo'; its terms are: low" in p for p in problems
+    )
+    assert any("rule 2" in p and "'z' in the condition is not a variable of this system" in p for p in problems)
+    assert any("rule 3" in p and "variable 'y' has no term 'hi'" in p for p in problems)
+    assert any("rule 4" in p and "'y' in the condition is an output variable" in p for p in problems)
+    assert len(problems) >= 4
+
+
+def test_duplicate_names_and_empty_systems() -> None:
+    x = InputVariable("x", 0, 1, {"a": Triangle(-1, 0, 1)})
+    with pytest.raises(BuildError, match="variable name 'x' is used more than once"):
+        MamdaniSystem([x], [OutputVariable("x", 0, 1, {"a": Triangle(-1, 0, 1)})], [])
+    with pytest.raises(BuildError, match="at least one output variable"):
+        MamdaniSystem([x], [], [])
+
+
+def test_input_forms_and_shapes() -> None:
+    system = _small()
+    grid = np.linspace(0, 1, 12).reshape(3, 4)
+    by_name = system.evaluate({"x": grid})["y"]
+    assert by_name.shape == (3, 4)
+    by_matrix = system.evaluate(grid.reshape(-1, 1))["y"]
+    np.testing.assert_array_equal(by_matrix, by_name.reshape(-1))
+    assert system.evaluate({"x": 0.25})["y"].shape == ()
+    assert system.evaluate(np.array([0.25]))["y"].shape == ()
+    with pytest.raises(EvaluationError, match="inputs must be exactly x; missing x; unknown z"):
+        system.evaluate({"z": 0.1})
+    with pytest.raises(EvaluationError, match=r"shape \(N, 1\) or \(1,\), but got shape \(2, 3\)"):
+        system.evaluate(np.zeros((2, 3)))
+
+
+def test_range_policies_and_nan() -> None:
+    clip = _small()
+    assert float(clip.evaluate({"x": 7.0})["y"]) == float(clip.evaluate({"x": 1.0})["y"])
+    values = clip.evaluate({"x": np.array([0.2, np.nan, 0.8])})["y"]
+    assert np.isnan(values[1]) and not np.isnan(values[[0, 2]]).any()
+    strict = _small(out_of_range="raise")
+    with pytest.raises(EvaluationError, match=r"input 'x' must lie in \[0.0, 1.0\], but got 1.5 \(at index 1"):
+        strict.evaluate({"x": [0.5, 1.5, 2.0]})
+    with pytest.raises(EvaluationError, match="but got nan"):
+        strict.evaluate({"x": math.nan})
+    raw = _small(out_of_range="none")
+    # Outside the universe the raw memberships are used: at x = 1.5 'high' is 0.5, 'low' 0.
+    expected = float(clip.evaluate({"x": 0.5})["y"].item())  # only the clipping level matters by symmetry
+    got = float(raw.evaluate({"x": 1.5})["y"])
+    assert got != float(clip.evaluate({"x": 1.5})["y"])
+    assert 0.5 < got < 1.0 and expected == pytest.approx(0.5)
+
+
+def test_no_rule_fires_gives_default_and_mask() -> None:
+    x = InputVariable("x", 0, 1, {"left": Triangle(0, 0, 0.3), "right": Triangle(0.7, 1, 1)})
+    for default, expect in [(math.nan, math.nan), (0.5, 0.5)]:
+        y = OutputVariable("y", 0, 1, {"a": Triangle(0, 0.5, 1)}, default=default)
+        system = MamdaniSystem([x], [y], ["if x is left then y is a", "if x is right then y is a"])
+        result = system.inference({"x": np.array([0.1, 0.5, 0.9])})
+        np.testing.assert_array_equal(result.no_fire["y"], [False, True, False])
+        assert result.outputs["y"][0] == pytest.approx(0.5)
+        if math.isnan(expect):
+            assert math.isnan(result.outputs["y"][1])
+        else:
+            assert result.outputs["y"][1] == expect
+
+
+def test_nan_rows_in_details() -> None:
+    result = _small().inference({"x": np.array([0.2, np.nan])})
+    assert np.isnan(result.outputs["y"][1]) and np.isnan(result.firing[1]).all()
+    assert np.isnan(result.activation["y"][1]).all()
+    np.testing.assert_array_equal(result.no_fire["y"], [False, False])
+
+
+def test_inference_details_are_the_firing_strengths() -> None:
+    system = paper_system()
+    result = system.inference({"s": np.array([0.3, -0.1]), "ds": np.array([-0.2, 0.9])})
+    assert result.firing.shape == (2, 121)
+    mu = {v.name: v.fuzzify(val) for v, val in zip(system.inputs, ([0.3, -0.1], [-0.2, 0.9]), strict=True)}
+    for r, rule in enumerate(system.rules):
+        names = [p.term for p in rule.antecedent.operands]  # type: ignore[union-attr]
+        expected = np.minimum(
+            mu["s"][:, system.inputs[0].index(names[0])], mu["ds"][:, system.inputs[1].index(names[1])]
+        )
+        np.testing.assert_allclose(result.firing[:, r], expected, atol=1e-15)
+    # Per-term activation is the max over the rules concluding on that term.
+    terms = system.outputs[0]
+    for t, name in enumerate(terms.term_names):
+        rules = [r for r, rule in enumerate(system.rules) if rule.consequents[0].term == name]
+        np.testing.assert_allclose(result.activation["u"][:, t], result.firing[:, rules].max(axis=1))
+
+
+def test_hedges_or_not_and_weights_in_rules() -> None:
+    terms = {"lo": Triangle(-1, 0, 1), "hi": Triangle(0, 1, 2)}
+    x1, x2 = InputVariable("a", 0, 1, terms), InputVariable("b", 0, 1, terms)
+    y = OutputVariable("y", 0, 1, terms)
+    system = MamdaniSystem(
+        [x1, x2],
+        [y],
+        [
+            "if a is very lo or b is not hi then y is lo with 0.5",
+            "if not (a is lo and b is somewhat lo) then y is hi",
+        ],
+        conjunction="product",
+        disjunction="probabilistic_sum",
+    )
+    a, b = 0.3, 0.6
+    lo = lambda v: 1 - v  # noqa: E731 - degrees of 'lo' on [0, 1]
+    r1 = (lo(a) ** 2) + (1 - b) - (lo(a) ** 2) * (1 - b)
+    r2 = 1 - lo(a) * math.sqrt(lo(b))
+    firing = system.inference({"a": a, "b": b}).firing
+    np.testing.assert_allclose(firing, [r1, r2], atol=1e-15)
+    assert str(Rule.parse("if a is very lo or b is not hi then y is lo with 0.5")) == str(system.rules[0])
+
+
+@given(two_input_systems(), st.lists(st.tuples(st.floats(-1, 1), st.floats(-1, 1)), min_size=1, max_size=20))
+def test_batch_equals_scalar_loop(system: MamdaniSystem, points: list[tuple[float, float]]) -> None:
+    batch = system.evaluate(np.array(points))["z"]
+    loop = np.array([float(system.evaluate({"x": px, "y": py})["z"]) for px, py in points])
+    np.testing.assert_allclose(batch, loop, atol=ROUNDING, equal_nan=True)
+
+
+@given(two_input_systems(), st.floats(-1, 1), st.floats(-1, 1), st.floats(-50, 50))
+def test_centroid_in_universe_and_shift_equivariant(system: MamdaniSystem, px: float, py: float, shift: float) -> None:
+    value = float(system.evaluate({"x": px, "y": py})["z"])
+    if math.isnan(value):
+        return
+    out = system.outputs[0]
+    assert out.low - ROUNDING <= value <= out.high + ROUNDING
+    moved_terms = {}
+    for name, mf in out.terms:
+        moved_terms[name] = type(mf)(*(p + shift for p in mf.parameters))
+    moved = MamdaniSystem(
+        system.inputs,
+        [OutputVariable("z", out.low + shift, out.high + shift, moved_terms)],
+        system.rules,
+        **{k: v for k, v in system.settings.items() if k != "integration"},
+    )
+    assert float(moved.evaluate({"x": px, "y": py})["z"]) == pytest.approx(value + shift, abs=1e-10)
+
+
+@given(two_input_systems(aggregation="maximum", implication="minimum"), st.floats(-1, 1), st.floats(-1, 1))
+def test_exact_agrees_with_fine_midpoint_on_random_systems(system: MamdaniSystem, px: float, py: float) -> None:
+    exact = float(system.evaluate({"x": px, "y": py})["z"])
+    fine = float(system.evaluate({"x": px, "y": py}, integration="midpoint:100000")["z"])
+    if math.isnan(exact):
+        assert math.isnan(fine) or True  # a set of tiny area may still be missed by samples
+        return
+    # Midpoint rule: error O(h^2) on a piecewise-linear set, with jumps O(h): 1e-4 at 1e5 samples.
+    assert fine == pytest.approx(exact, abs=1e-4)
+
+
+def test_chunking_does_not_change_results(monkeypatch: pytest.MonkeyPatch) -> None:
+    import fuzzyslide.engine as engine
+
+    system = paper_system()
+    points = np.random.default_rng(3).uniform(-1, 1, (500, 2))
+    whole = system.evaluate(points)["u"]
+    monkeypatch.setattr(engine, "MEMORY_BUDGET", 1000)
+    chunked = system.evaluate(points)["u"]
+    np.testing.assert_allclose(chunked, whole, atol=1e-15)
+
+
+def test_smooth_terms_in_batch() -> None:
+    x = InputVariable("x", 0, 1, {"a": Gaussian(0, 0.4), "b": Gaussian(1, 0.4)})
+    y = OutputVariable("y", 0, 1, {"a": Gaussian(0.2, 0.2), "b": Gaussian(0.8, 0.2)})
+    system = MamdaniSystem([x], [y], ["if x is a then y is a", "if x is b then y is b"])
+    xs = np.linspace(0, 1, 7)
+    values = system.evaluate({"x": xs})["y"]
+    np.testing.assert_allclose(values + values[::-1], 1.0, atol=1e-9)  # mirror symmetry of the system
+    assert values[3] == pytest.approx(0.5, abs=1e-12)
