@@ -351,6 +351,9 @@ class ExactPieces:
     order: int
     gauss_area: FloatArray | None = None
     gauss_moment: FloatArray | None = None
+    breaks: FloatArray | None = None
+    values: FloatArray | None = None
+    """For a continuous set: the sorted breakpoints (n, K + 1) and f there."""
 
     @property
     def area(self) -> FloatArray:
@@ -382,13 +385,31 @@ class ExactPieces:
         """``(∫ f, ∫ x f)`` per row, shape (n,) each, with as few operations as possible."""
         if self.gauss_area is not None and self.gauss_moment is not None:
             return self.gauss_area.sum(axis=1), self.gauss_moment.sum(axis=1)
+        if self.breaks is not None and self.values is not None:
+            # Summed over the pieces, the trapezoid rule and the exact moment of linear pieces
+            # weight each breakpoint value v_k by D_k / 2 and D_k S_k / 6, where
+            # D_k = x_{k+1} - x_{k-1} and S_k = x_{k-1} + x_k + x_{k+1} (ends repeated).
+            x = self.breaks
+            padded = np.empty((x.shape[0], x.shape[1] + 2))
+            padded[:, 1:-1] = x
+            padded[:, 0] = x[:, 0]
+            padded[:, -1] = x[:, -1]
+            span = padded[:, 2:] - padded[:, :-2]
+            weighted = self.values * span
+            triple = padded[:, 2:] + padded[:, :-2]
+            triple += x
+            area: FloatArray = weighted.sum(axis=1)
+            moment: FloatArray = (weighted * triple).sum(axis=1)
+            area *= 0.5
+            moment /= 6.0
+            return area, moment
         assert self.f_left is not None and self.f_right is not None
         width = self.right - self.left
-        area: FloatArray = (width * (self.f_left + self.f_right)).sum(axis=1)
-        area *= 0.5
-        moment: FloatArray = self._moment_sixfold().sum(axis=1)
-        moment /= 6.0
-        return area, moment
+        piece_area: FloatArray = (width * (self.f_left + self.f_right)).sum(axis=1)
+        piece_area *= 0.5
+        piece_moment: FloatArray = self._moment_sixfold().sum(axis=1)
+        piece_moment /= 6.0
+        return piece_area, piece_moment
 
 
 def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFunction) -> ExactPieces:
@@ -438,11 +459,22 @@ def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFun
     if n_level or n_cross:
         breaks.sort(axis=1)
     left, right = breaks[:, :-1], breaks[:, 1:]
-    width = right - left
     if plan.degree == 1 and not plan.jumps:
         values = function(breaks, levels)
-        f_left, f_right = values[:, :-1], values[:, 1:]
-    elif plan.degree == 1:
+        return ExactPieces(
+            left,
+            right,
+            1,
+            values[:, :-1],
+            values[:, 1:],
+            function,
+            levels,
+            plan.gauss_nodes.size,
+            breaks=breaks,
+            values=values,
+        )
+    width = right - left
+    if plan.degree == 1:
         # Jumps: the limits at the ends come from the line through two interior Gauss nodes.
         nodes = left[..., None] + width[..., None] * plan.gauss_nodes
         values = function(nodes.reshape(n, -1), levels).reshape(nodes.shape)

@@ -234,3 +234,27 @@ def test_smooth_terms_in_batch() -> None:
     values = system.evaluate({"x": xs})["y"]
     np.testing.assert_allclose(values + values[::-1], 1.0, atol=1e-9)  # mirror symmetry of the system
     assert values[3] == pytest.approx(0.5, abs=1e-12)
+
+
+def test_several_outputs_and_several_consequents() -> None:
+    """A rule may conclude on two outputs; each output is the one-output system of its own rules."""
+    terms = {"lo": Triangle(-1, 0, 1), "hi": Triangle(0, 1, 2)}
+    x = InputVariable("x", 0, 1, terms)
+    both = MamdaniSystem(
+        [x],
+        [OutputVariable("u", 0, 1, terms), OutputVariable("v", 0, 1, terms, defuzzifier="bisector")],
+        ["if x is lo then u is lo and v is hi", "if x is hi then u is hi with 0.5", "if x is hi then v is lo"],
+    )
+    only_u = MamdaniSystem(
+        [x], [OutputVariable("u", 0, 1, terms)], ["if x is lo then u is lo", "if x is hi then u is hi with 0.5"]
+    )
+    only_v = MamdaniSystem(
+        [x],
+        [OutputVariable("v", 0, 1, terms)],
+        ["if x is lo then v is hi", "if x is hi then v is lo"],
+        defuzzifier="bisector",
+    )
+    xs = np.linspace(0, 1, 9)
+    out = both.evaluate({"x": xs})
+    np.testing.assert_allclose(out["u"], only_u.evaluate({"x": xs})["u"], atol=1e-15)
+    np.testing.assert_allclose(out["v"], only_v.evaluate({"x": xs})["v"], atol=1e-15)
