@@ -390,10 +390,7 @@ class ExactPieces:
             # weight each breakpoint value v_k by D_k / 2 and D_k S_k / 6, where
             # D_k = x_{k+1} - x_{k-1} and S_k = x_{k-1} + x_k + x_{k+1} (ends repeated).
             x = self.breaks
-            padded = np.empty((x.shape[0], x.shape[1] + 2))
-            padded[:, 1:-1] = x
-            padded[:, 0] = x[:, 0]
-            padded[:, -1] = x[:, -1]
+            padded = np.concatenate((x[:, :1], x, x[:, -1:]), axis=1)
             span = padded[:, 2:] - padded[:, :-2]
             weighted = self.values * span
             triple = padded[:, 2:] + padded[:, :-2]
