@@ -38,15 +38,20 @@ from .errors import ParameterError, UnknownNameError
 __all__ = [
     "MEMBERSHIP_FUNCTIONS",
     "Bell",
+    "Concave",
+    "Cosine",
     "DifferenceOfSigmoids",
     "Gaussian",
     "MembershipFunction",
     "PiShape",
     "PiecewiseLinear",
     "ProductOfSigmoids",
+    "Ramp",
+    "Rectangle",
     "SShape",
     "Sigmoid",
     "Singleton",
+    "Spike",
     "Trapezoid",
     "Triangle",
     "TwoSidedGaussian",
@@ -744,6 +749,163 @@ class PiShape(MembershipFunction):
         return self.parameters
 
 
+@dataclass(frozen=True)
+class Ramp(MembershipFunction):
+    """0 at ``start``, 1 at ``end``, linear between, constant beyond (rising if
+    ``start < end``, falling if ``start > end``).  fuzzylite's ``Ramp``."""
+
+    start: float
+    end: float
+
+    key: ClassVar[str] = "ramp"
+    parameter_names: ClassVar[tuple[str, ...]] = ("start", "end")
+    is_piecewise_linear: ClassVar[bool] = True
+
+    def _validate(self) -> None:
+        if self.start == self.end:
+            raise ParameterError(f"Ramp: expected start != end, but got start = end = {self.start}")
+
+    @staticmethod
+    def kernel(x: FloatArray, *parameters: FloatArray) -> FloatArray:
+        start, end = parameters
+        with np.errstate(divide="ignore", invalid="ignore"):
+            result: FloatArray = np.clip((x - start) / (end - start), 0.0, 1.0)
+        return result
+
+    def core_center(self) -> float:
+        return self.end
+
+    def characteristic_points(self) -> tuple[float, ...]:
+        return (self.start, self.end)
+
+    def vertices(self) -> tuple[FloatArray, FloatArray]:
+        if self.start < self.end:
+            return np.array([self.start, self.end]), np.array([0.0, self.height])
+        return np.array([self.end, self.start]), np.array([self.height, 0.0])
+
+
+@dataclass(frozen=True)
+class Rectangle(MembershipFunction):
+    """1 on ``[start, end]``, 0 elsewhere.  fuzzylite's ``Rectangle``."""
+
+    start: float
+    end: float
+
+    key: ClassVar[str] = "rectangle"
+    parameter_names: ClassVar[tuple[str, ...]] = ("start", "end")
+    is_piecewise_linear: ClassVar[bool] = True
+
+    def _validate(self) -> None:
+        _ordered("Rectangle", self.parameter_names, self.parameters)
+        if self.start == self.end:
+            raise ParameterError(f"Rectangle: expected start < end, but got start = end = {self.start}")
+
+    @staticmethod
+    def kernel(x: FloatArray, *parameters: FloatArray) -> FloatArray:
+        start, end = parameters
+        result: FloatArray = ((x >= start) & (x <= end)).astype(np.float64)
+        return result
+
+    def core_center(self) -> float:
+        return 0.5 * (self.start + self.end)
+
+    def characteristic_points(self) -> tuple[float, ...]:
+        return (self.start, self.end)
+
+    def vertices(self) -> tuple[FloatArray, FloatArray]:
+        h = self.height
+        return np.array([self.start, self.start, self.end, self.end]), np.array([0.0, h, h, 0.0])
+
+
+@dataclass(frozen=True)
+class Spike(MembershipFunction):
+    """``exp(-|10 (x - center) / width|)``.  fuzzylite's ``Spike``."""
+
+    center: float
+    width: float
+
+    key: ClassVar[str] = "spike"
+    parameter_names: ClassVar[tuple[str, ...]] = ("center", "width")
+
+    def _validate(self) -> None:
+        if self.width <= 0:
+            raise ParameterError(f"Spike: expected width > 0, but got width={self.width}")
+
+    @staticmethod
+    def kernel(x: FloatArray, *parameters: FloatArray) -> FloatArray:
+        center, width = parameters
+        result: FloatArray = np.exp(-np.abs(10.0 / width * (x - center)))
+        return result
+
+    def core_center(self) -> float:
+        return self.center
+
+    def characteristic_points(self) -> tuple[float, ...]:
+        return (self.center - self.width, self.center, self.center + self.width)
+
+
+@dataclass(frozen=True)
+class Cosine(MembershipFunction):
+    """Raised cosine ``(1 + cos(2 pi (x - center) / width)) / 2`` on ``[center - width/2,
+    center + width/2]``, 0 outside.  fuzzylite's ``Cosine``."""
+
+    center: float
+    width: float
+
+    key: ClassVar[str] = "cosine"
+    parameter_names: ClassVar[tuple[str, ...]] = ("center", "width")
+
+    def _validate(self) -> None:
+        if self.width <= 0:
+            raise ParameterError(f"Cosine: expected width > 0, but got width={self.width}")
+
+    @staticmethod
+    def kernel(x: FloatArray, *parameters: FloatArray) -> FloatArray:
+        center, width = parameters
+        inside = np.abs(x - center) <= 0.5 * width
+        result: FloatArray = np.where(inside, 0.5 * (1.0 + np.cos(2.0 * np.pi * (x - center) / width)), 0.0)
+        return result
+
+    def core_center(self) -> float:
+        return self.center
+
+    def characteristic_points(self) -> tuple[float, ...]:
+        return (self.center - 0.5 * self.width, self.center, self.center + 0.5 * self.width)
+
+
+@dataclass(frozen=True)
+class Concave(MembershipFunction):
+    """Concave shoulder reaching 0.5 at ``inflection`` and 1 at ``end``:
+    ``(end - inflection) / (2 end - inflection - x)`` before ``end`` when rising
+    (``inflection < end``), mirrored when falling.  fuzzylite's ``Concave``."""
+
+    inflection: float
+    end: float
+
+    key: ClassVar[str] = "concave"
+    parameter_names: ClassVar[tuple[str, ...]] = ("inflection", "end")
+
+    def _validate(self) -> None:
+        if self.inflection == self.end:
+            raise ParameterError(f"Concave: expected inflection != end, but got both {self.end}")
+
+    @staticmethod
+    def kernel(x: FloatArray, *parameters: FloatArray) -> FloatArray:
+        inflection, end = parameters
+        rising = inflection < end
+        with np.errstate(divide="ignore", invalid="ignore"):
+            up = (end - inflection) / (2.0 * end - inflection - x)
+            down = (inflection - end) / (inflection - 2.0 * end + x)
+        result: FloatArray = np.where(rising, np.where(x < end, up, 1.0), np.where(x > end, down, 1.0))
+        return np.clip(result, 0.0, 1.0)
+
+    def core_center(self) -> float:
+        return self.end
+
+    def characteristic_points(self) -> tuple[float, ...]:
+        return (self.inflection, self.end)
+
+
 MEMBERSHIP_FUNCTIONS: dict[str, type[MembershipFunction]] = {
     cls.key: cls
     for cls in (
@@ -760,6 +922,11 @@ MEMBERSHIP_FUNCTIONS: dict[str, type[MembershipFunction]] = {
         SShape,
         ZShape,
         PiShape,
+        Ramp,
+        Rectangle,
+        Spike,
+        Cosine,
+        Concave,
     )
 }
 """Registry of membership-function classes by key, as written in rule-base files."""

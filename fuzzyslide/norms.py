@@ -173,11 +173,9 @@ S_NORMS: dict[str, Operator] = _registry(
 )
 """S-norms (disjunction ``or``)."""
 
-IMPLICATIONS: dict[str, Operator] = _registry(
-    Operator("minimum", np.minimum, 1.0),
-    Operator("product", _product, 1.0),
-)
-"""Implication: how a rule's activation shapes its consequent term (clip or scale)."""
+IMPLICATIONS: dict[str, Operator] = dict(T_NORMS)
+"""Implication: how a rule's activation shapes its consequent term: any t-norm (``minimum``
+clips, ``product`` scales; those two integrate exactly on piecewise-linear terms)."""
 
 AGGREGATIONS: dict[str, Operator] = {
     **S_NORMS,

@@ -92,7 +92,7 @@ def test_reduce_folds_along_any_axis() -> None:
 
 
 def test_registries_and_lookup() -> None:
-    assert set(IMPLICATIONS) == {"minimum", "product"}
+    assert set(IMPLICATIONS) == set(T_NORMS)
     assert {"maximum", "sum", "probabilistic_sum"} <= set(AGGREGATIONS)
     assert lookup("t-norm", "min") is T_NORMS["minimum"]
     assert lookup("aggregation", "probor") is AGGREGATIONS["probabilistic_sum"]
