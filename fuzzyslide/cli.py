@@ -14,7 +14,9 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from . import __version__
-from .errors import FuzzySlideError
+from .engine import MamdaniSystem
+from .errors import EvaluationError, FuzzySlideError, ParameterError
+from .variable import InputVariable
 
 __all__ = ["main"]
 
@@ -48,6 +50,180 @@ def _demo(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _load(path: str, integration: str | None = None) -> MamdaniSystem:
+    from .files import load
+
+    return load(path, integration=integration)
+
+
+def _show(args: argparse.Namespace) -> int:
+    system = _load(args.file)
+    print(f"{system.name or '(unnamed)'}: {len(system.inputs)} inputs, {len(system.outputs)} outputs, "
+          f"{len(system.rules)} rules")  # fmt: skip
+    if system.description:
+        print(system.description)
+    print("operators: " + ", ".join(f"{k}={v}" for k, v in system.settings.items()))
+    for role, variables in (("input", system.inputs), ("output", system.outputs)):
+        for v in variables:
+            extra = f"out_of_range={v.out_of_range}" if isinstance(v, InputVariable) else f"default={v.default}"
+            print(f"\n{role} {v.name} [{v.low:g}, {v.high:g}] {extra}")
+            for name, mf in v.terms:
+                params = ", ".join(f"{p:g}" for p in mf.parameters)
+                height = f", height {mf.height:g}" if mf.height != 1.0 else ""
+                print(f"  {name:<12} {mf.key}({params}){height}")
+    for k, table in enumerate(system.rule_tables, start=1):
+        print(f"\ntable {k}: {table.output_variable} by {table.row_variable} (rows) and "
+              f"{table.column_variable} (columns)")  # fmt: skip
+        print(table.format())
+    if system.statements:
+        print("\nrules:")
+        for rule in system.statements:
+            print(f"  {rule}")
+    return EXIT_OK
+
+
+def _check(args: argparse.Namespace) -> int:
+    from .checks import check_system
+
+    system = _load(args.file)
+    findings = check_system(system)
+    for finding in findings:
+        print(f"{args.file}: {finding}")
+    problems = sum(f.problem for f in findings)
+    print(f"{args.file}: {problems} problem(s)" if problems else f"{args.file}: no problems found")
+    return EXIT_PROBLEMS if problems else EXIT_OK
+
+
+def _parse_assignments(items: list[str]) -> dict[str, float]:
+    values = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise EvaluationError(f"--input expects NAME=VALUE, but got {item!r}")
+        try:
+            values[name.strip()] = float(text)
+        except ValueError:
+            raise EvaluationError(f"--input {name}: expected a number, but got {text!r}") from None
+    return values
+
+
+def _eval(args: argparse.Namespace) -> int:
+    system = _load(args.file, args.integration)
+    if bool(args.input) == bool(args.csv):
+        raise EvaluationError("give either --input NAME=VALUE ... or --csv FILE")
+    if args.input:
+        out = system.evaluate(_parse_assignments(args.input))
+        for name, value in out.items():
+            print(f"{name} = {float(value):.12g}")
+        return EXIT_OK
+    import csv
+    import io
+
+    with open(args.csv, newline="", encoding="utf-8") as handle:
+        reader = csv.reader(handle)
+        header = next(reader, None)
+        if header is None:
+            raise EvaluationError(f"{args.csv}: empty file; expected a header row of input names")
+        header = [h.strip() for h in header]
+        missing = [n for n in system.input_names if n not in header]
+        if missing:
+            raise EvaluationError(f"{args.csv}: line 1: missing input columns {', '.join(missing)}; found {header}")
+        rows = []
+        for number, row in enumerate(reader, start=2):
+            if not row:
+                continue
+            if len(row) != len(header):
+                raise EvaluationError(f"{args.csv}: line {number}: expected {len(header)} fields, found {len(row)}")
+            try:
+                rows.append([float(v) for v in row])
+            except ValueError:
+                raise EvaluationError(f"{args.csv}: line {number}: expected numbers, found {row}") from None
+    data = np.array(rows, dtype=float).reshape(-1, len(header))
+    out = system.evaluate({n: data[:, header.index(n)] for n in system.input_names})
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow([*header, *out])
+    for k, values in enumerate(rows):
+        writer.writerow([*(repr(v) for v in values), *(repr(float(out[n][k])) for n in out)])
+    if args.output:
+        from ._io import atomic_write_text
+
+        atomic_write_text(args.output, buffer.getvalue())
+        print(f"wrote {len(rows)} rows to {args.output}")
+    else:
+        print(buffer.getvalue(), end="")
+    return EXIT_OK
+
+
+def _convert(args: argparse.Namespace) -> int:
+    from .files import load, save
+
+    system = load(args.source, format=args.source_format)
+    save(system, args.target, format=args.target_format, header=f"Converted by fuzzyslide from {args.source}")
+    print(f"wrote {args.target}")
+    return EXIT_OK
+
+
+def _split(text: str, what: str) -> list[str]:
+    items = [t.strip() for t in text.split(",") if t.strip()]
+    if not items:
+        raise ParameterError(f"{what}: expected a comma-separated list, but got {text!r}")
+    return items
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from .files import save
+    from .rules import skew_symmetric_table
+    from .variable import OutputVariable, triangular_partition
+
+    terms = _split(args.terms, "--terms")
+    profile = _split(args.profile, "--profile")
+    names = _split(args.inputs, "--inputs")
+    if len(names) != 2:
+        raise ParameterError(f"--inputs: expected two names (rows,columns), but got {names}")
+    try:
+        low, high = (float(v) for v in _split(args.range, "--range"))
+    except ValueError:
+        raise ParameterError(f"--range: expected LOW,HIGH, but got {args.range!r}") from None
+    table = skew_symmetric_table(
+        terms, profile, row_variable=names[0], column_variable=names[1], output_variable=args.output_name
+    )
+    partition = triangular_partition(terms, low, high)
+    system = MamdaniSystem(
+        [InputVariable(n, low, high, partition) for n in names],
+        [OutputVariable(args.output_name, low, high, partition)],
+        [table],
+        name=args.name,
+        description=f"Skew-symmetric rule table, profile {','.join(profile)}",
+    )
+    header = (
+        "Generated by: fuzzyslide generate skew "
+        f"--terms {','.join(terms)} --profile {','.join(profile)} --inputs {','.join(names)} "
+        f"--output-name {args.output_name} --range {low:g},{high:g}\n"
+        "Edit the cells (or the terms) by hand; `fuzzyslide check` validates the result."
+    )
+    save(system, args.output, header=header)
+    print(f"wrote {args.output} ({len(table.rules())} rules)")
+    return EXIT_OK
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from . import plotting
+
+    system = _load(args.file, args.integration)
+    try:
+        if args.kind == "terms":
+            path = plotting.plot_terms(system, args.output)
+        elif args.kind == "surface":
+            path = plotting.plot_surface(system, args.output, grid=args.grid)
+        else:
+            path = plotting.plot_table(system, args.output)
+    except ValueError as exc:
+        raise ParameterError(f"{args.file}: {exc}") from None
+    print(f"wrote {path}")
+    return EXIT_OK
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuzzyslide",
@@ -65,6 +241,57 @@ def _parser() -> argparse.ArgumentParser:
         "--integration", default="exact", metavar="SCHEME", help="exact (default), linspace:N or midpoint:N"
     )
     demo.set_defaults(handler=_demo)
+
+    def command(name: str, summary: str) -> argparse.ArgumentParser:
+        return commands.add_parser(name, help=summary, description=summary[0].upper() + summary[1:] + ".")
+
+    files = "a rule base: .toml (native), .fll (fuzzylite) or .fis (MATLAB)"
+    show = command("show", "print variables, terms, operators and the rule matrix")
+    show.add_argument("file", help=files)
+    show.set_defaults(handler=_show)
+
+    check = command("check", "validate a rule base: empty cells, duplicate or contradictory rules, gaps")
+    check.add_argument("file", help=files)
+    check.set_defaults(handler=_check)
+
+    evaluate = command("eval", "evaluate a rule base at one point (--input) or for a CSV of points (--csv)")
+    evaluate.add_argument("file", help=files)
+    evaluate.add_argument("--input", action="append", metavar="NAME=VALUE", help="an input value (repeat)")
+    evaluate.add_argument("--csv", metavar="IN", help="CSV with a header row of input names")
+    evaluate.add_argument("-o", "--output", metavar="OUT", help="write the CSV with output columns here")
+    evaluate.add_argument("--integration", metavar="SCHEME", help="exact, linspace:N or midpoint:N")
+    evaluate.set_defaults(handler=_eval)
+
+    convert = command("convert", "convert between .toml, .fll and .fis (by extension, or --from/--to)")
+    convert.add_argument("source")
+    convert.add_argument("target")
+    convert.add_argument("--from", dest="source_format", choices=("toml", "fll", "fis"))
+    convert.add_argument("--to", dest="target_format", choices=("toml", "fll", "fis"))
+    convert.set_defaults(handler=_convert)
+
+    generate = command("generate", "generate a rule base from a compact description")
+    kinds = generate.add_subparsers(dest="kind", metavar="KIND", required=True)
+    skew = kinds.add_parser(
+        "skew",
+        help="skew-symmetric rule table (the paper's Table 1) over uniform triangular terms",
+        description="A table whose label depends on the sum of the row and column term indices only.",
+    )
+    skew.add_argument("--terms", required=True, help="term labels, ascending, comma-separated (odd count)")
+    skew.add_argument("--profile", required=True, help="output labels for index sums 0, 1, 2, ...")
+    skew.add_argument("--inputs", default="s,ds", help="row and column input names (default s,ds)")
+    skew.add_argument("--output-name", default="u", help="output name (default u)")
+    skew.add_argument("--range", default="-1,1", help="universe LOW,HIGH of all variables (default -1,1)")
+    skew.add_argument("--name", default="skew-table", help="system name")
+    skew.add_argument("-o", "--output", required=True, metavar="FILE", help="file to write (.toml, .fll, .fis)")
+    skew.set_defaults(handler=_generate)
+
+    plot = command("plot", "plot membership functions, the control surface or the rule table as a PNG")
+    plot.add_argument("file", help=files)
+    plot.add_argument("--kind", choices=("terms", "surface", "table"), default="surface")
+    plot.add_argument("-o", "--output", required=True, metavar="PNG")
+    plot.add_argument("--grid", type=int, default=101, help="surface grid points per axis (default 101)")
+    plot.add_argument("--integration", metavar="SCHEME", help="exact, linspace:N or midpoint:N")
+    plot.set_defaults(handler=_plot)
     return parser
 
 
@@ -89,4 +316,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except OSError as exc:
         print(f"fuzzyslide {args.command}: error: {exc.strerror or exc}: {exc.filename or ''}", file=sys.stderr)
+        return EXIT_USAGE
+    except UnicodeDecodeError as exc:
+        print(f"fuzzyslide {args.command}: error: not a text file: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -285,21 +285,27 @@ class MamdaniSystem:
 
         self.rule_tables: tuple[RuleTable, ...] = tuple(r for r in rules if isinstance(r, RuleTable))
         expanded: list[Rule] = []
+        statements: list[Rule] = []
         for r in rules:
             if isinstance(r, RuleTable):
                 expanded.extend(r.rules())
             elif isinstance(r, str):
                 try:
-                    expanded.append(Rule.parse(r))
+                    statements.append(Rule.parse(r))
+                    expanded.append(statements[-1])
                 except FuzzySlideError as exc:
                     problems.append(str(exc))
             elif isinstance(r, Rule):
+                statements.append(r)
                 expanded.append(r)
             else:  # callers without type checking
                 problems.append(  # type: ignore[unreachable]
                     f"a rule must be a Rule, a statement or a RuleTable, but got {type(r).__name__}"
                 )
         self.rules: tuple[Rule, ...] = tuple(expanded)
+        """Every rule, tables expanded row by row, in the order given."""
+        self.statements: tuple[Rule, ...] = tuple(statements)
+        """The rules given one by one (not from a table)."""
 
         operators: dict[str, Operator] = {}
         for family, label, key in (

@@ -12,6 +12,7 @@ __all__ = [
     "EvaluationError",
     "FuzzySlideError",
     "ParameterError",
+    "RuleBaseError",
     "UnknownNameError",
 ]
 
@@ -50,3 +51,27 @@ class BuildError(FuzzySlideError, ValueError):
 
 class EvaluationError(FuzzySlideError, ValueError):
     """Inputs given to ``evaluate`` are invalid (wrong names, shapes, or out of range under ``raise``)."""
+
+
+class RuleBaseError(FuzzySlideError, ValueError):
+    """A rule-base file is malformed.
+
+    Every problem found is reported at once, each as ``file: where: what``, where
+    ``where`` is a line number or a key path such as ``inputs[0].terms[2].parameters``.
+
+    Attributes
+    ----------
+    path
+        The file.
+    problems
+        ``(where, message)`` pairs.
+    """
+
+    def __init__(self, path: str, problems: list[tuple[str, str]]) -> None:
+        self.path = path
+        self.problems = list(problems)
+        super().__init__(
+            "\n".join(
+                f"{path}: {where}: {message}" if where else f"{path}: {message}" for where, message in self.problems
+            )
+        )

@@ -11,7 +11,7 @@ import numpy as np
 
 from .engine import MamdaniSystem
 
-__all__ = ["plot_surface", "plot_terms", "save_figure"]
+__all__ = ["plot_surface", "plot_table", "plot_terms", "save_figure"]
 
 
 def _pyplot() -> Any:
@@ -92,5 +92,37 @@ def plot_surface(
     ax.set_ylabel(column.name)
     figure.colorbar(mesh, ax=ax, label=name)
     figure.suptitle(f"{system.name or 'system'}: {name}({row.name}, {column.name})")
+    figure.tight_layout()
+    return save_figure(figure, path)
+
+
+def plot_table(system: MamdaniSystem, path: str | os.PathLike[str], *, table: int = 0) -> Path:
+    """A rule table as a coloured matrix (colour: position of the output label), labels in the cells.
+
+    Raises
+    ------
+    ValueError
+        If the system has no rule table.
+    """
+    if not system.rule_tables:
+        raise ValueError("the system has no rule table to plot (its rules are statements)")
+    plt = _pyplot()
+    rules = system.rule_tables[table]
+    output = next(v for v in system.outputs if v.name == rules.output_variable)
+    order = {name: k for k, name in enumerate(output.term_names)}
+    centre = (len(order) - 1) / 2
+    values = np.array([[order[c] - centre if c else np.nan for c in row] for row in rules.cells], dtype=float)
+    figure, ax = plt.subplots(figsize=(1 + 0.55 * len(rules.column_labels), 1 + 0.45 * len(rules.row_labels)))
+    ax.imshow(values, cmap="coolwarm", vmin=-centre, vmax=centre)
+    for i, row in enumerate(rules.cells):
+        for j, cell in enumerate(row):
+            ax.text(j, i, cell or "", ha="center", va="center", fontsize=8)
+    ax.set_xticks(range(len(rules.column_labels)), rules.column_labels)
+    ax.set_yticks(range(len(rules.row_labels)), rules.row_labels)
+    ax.set_xlabel(rules.column_variable)
+    ax.set_ylabel(rules.row_variable)
+    ax.xaxis.set_label_position("top")
+    ax.xaxis.tick_top()
+    ax.set_title(f"{rules.output_variable} ({system.name or 'rule table'})", pad=30)
     figure.tight_layout()
     return save_figure(figure, path)

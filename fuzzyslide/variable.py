@@ -240,6 +240,11 @@ def triangular_partition(labels: Iterable[str], low: float, high: float) -> dict
     names = list(labels)
     if len(names) < 2:
         raise ParameterError(f"a triangular partition needs at least 2 labels, but got {len(names)}")
-    peaks = np.linspace(low, high, len(names))
-    step = peaks[1] - peaks[0]
-    return {name: Triangle(float(p - step), float(p), float(p + step)) for name, p in zip(names, peaks, strict=True)}
+    step = (high - low) / (len(names) - 1)
+
+    def tidy(value: float) -> float:
+        # 15 significant digits: -0.6, not -0.6000000000000001 (files stay readable).
+        return float(f"{value:.15g}")
+
+    peaks = [tidy(low + k * step) for k in range(len(names))]
+    return {name: Triangle(tidy(p - step), p, tidy(p + step)) for name, p in zip(names, peaks, strict=True)}

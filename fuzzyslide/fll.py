@@ -1,0 +1,337 @@
+"""fuzzylite's FLL format: import and export (Mamdani engines).
+
+FLL is line-based: ``Engine:``, ``InputVariable:``, ``OutputVariable:`` and
+``RuleBlock:`` sections, each followed by indented ``key: value`` lines.  Terms are
+``term: NAME Class p1 p2 ... [height]``.  Class names, parameter orders and operator
+names follow fuzzylite's; they are mapped onto fuzzyslide's registries here.
+
+Not supported (an error names the line): Takagi-Sugeno terms (``Constant``,
+``Linear``, ``Function``), ``Binary``, ``Arc``, ``SemiEllipse``, activation methods
+other than ``General``, disabled variables or blocks, and hedges on consequents.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+from ._io import atomic_write_text
+from .engine import MamdaniSystem
+from .errors import BuildError, FuzzySlideError, RuleBaseError
+from .membership import (
+    Bell,
+    Concave,
+    Cosine,
+    DifferenceOfSigmoids,
+    Gaussian,
+    MembershipFunction,
+    PiecewiseLinear,
+    PiShape,
+    ProductOfSigmoids,
+    Ramp,
+    Rectangle,
+    Sigmoid,
+    Spike,
+    SShape,
+    Trapezoid,
+    Triangle,
+    TwoSidedGaussian,
+    ZShape,
+)
+from .rules import Rule
+from .variable import InputVariable, OutputVariable
+
+__all__ = ["read_fll", "write_fll"]
+
+# FLL class -> (fuzzyslide class, order of FLL parameters as fuzzyslide field names).
+_TERMS: dict[str, tuple[type[MembershipFunction], tuple[str, ...]]] = {
+    "Triangle": (Triangle, ("left", "peak", "right")),
+    "Trapezoid": (Trapezoid, ("left", "left_top", "right_top", "right")),
+    "Gaussian": (Gaussian, ("mean", "sigma")),
+    "GaussianProduct": (TwoSidedGaussian, ("left_mean", "left_sigma", "right_mean", "right_sigma")),
+    "Bell": (Bell, ("center", "width", "slope")),
+    "Sigmoid": (Sigmoid, ("inflection", "slope")),
+    "SigmoidDifference": (DifferenceOfSigmoids, ("left", "rising", "falling", "right")),
+    "SigmoidProduct": (ProductOfSigmoids, ("left", "rising", "falling", "right")),
+    "SShape": (SShape, ("start", "end")),
+    "ZShape": (ZShape, ("start", "end")),
+    "PiShape": (PiShape, ("left", "left_top", "right_top", "right")),
+    "Ramp": (Ramp, ("start", "end")),
+    "Rectangle": (Rectangle, ("start", "end")),
+    "Spike": (Spike, ("center", "width")),
+    "Cosine": (Cosine, ("center", "width")),
+    "Concave": (Concave, ("inflection", "end")),
+}
+_CLASS_OF = {cls: (name, order) for name, (cls, order) in _TERMS.items()}
+
+_NORMS = {
+    "Minimum": "minimum",
+    "AlgebraicProduct": "product",
+    "BoundedDifference": "bounded_difference",
+    "DrasticProduct": "drastic_product",
+    "EinsteinProduct": "einstein_product",
+    "HamacherProduct": "hamacher_product",
+    "NilpotentMinimum": "nilpotent_minimum",
+    "Maximum": "maximum",
+    "AlgebraicSum": "probabilistic_sum",
+    "BoundedSum": "bounded_sum",
+    "DrasticSum": "drastic_sum",
+    "EinsteinSum": "einstein_sum",
+    "HamacherSum": "hamacher_sum",
+    "NilpotentMaximum": "nilpotent_maximum",
+    "UnboundedSum": "sum",
+}
+_NORM_NAMES = {v: k for k, v in _NORMS.items()}
+_DEFUZZIFIERS = {
+    "Centroid": "centroid",
+    "Bisector": "bisector",
+    "MeanOfMaximum": "mean_of_maximum",
+    "SmallestOfMaximum": "smallest_of_maximum",
+    "LargestOfMaximum": "largest_of_maximum",
+    "WeightedAverage": "weighted_average",
+}
+_DEFUZZIFIER_NAMES = {v: k for k, v in _DEFUZZIFIERS.items()}
+
+
+def _term(text: str, where: str, problems: list[tuple[str, str]]) -> tuple[str, MembershipFunction] | None:
+    words = text.split()
+    if len(words) < 2:
+        problems.append((where, f"expected 'term: NAME Class parameters...', but found {text!r}"))
+        return None
+    name, kind, raw = words[0], words[1], words[2:]
+    try:
+        numbers = [float(w) for w in raw]
+    except ValueError:
+        problems.append((where, f"term '{name}': expected numbers after '{kind}', but found {' '.join(raw)!r}"))
+        return None
+    try:
+        if kind == "Discrete":
+            height = numbers.pop() if len(numbers) % 2 else 1.0
+            pairs = tuple(zip(numbers[::2], numbers[1::2], strict=True))
+            return name, PiecewiseLinear(pairs, height=height)
+        if kind not in _TERMS:
+            known = ", ".join(sorted([*_TERMS, "Discrete"]))
+            problems.append((where, f"term '{name}': unknown term class '{kind}'; expected one of: {known}"))
+            return None
+        cls, order = _TERMS[kind]
+        if len(numbers) not in (len(order), len(order) + 1):
+            problems.append(
+                (
+                    where,
+                    f"term '{name}': {kind} expects {len(order)} parameters "
+                    f"({', '.join(order)}) and an optional height, but found {len(numbers)}",
+                )
+            )
+            return None
+        height = numbers[len(order)] if len(numbers) > len(order) else 1.0
+        values = dict(zip(order, numbers, strict=False))
+        return name, cls(**values, height=height)
+    except FuzzySlideError as exc:
+        problems.append((where, f"term '{name}': {exc}"))
+        return None
+
+
+def loads_fll(text: str, *, source: str = "<string>", integration: str | None = None) -> MamdaniSystem:
+    """Read a Mamdani engine from FLL text.
+
+    Input ``lock-range: false`` (fuzzylite's default) becomes ``out_of_range="none"``,
+    ``true`` becomes ``"clip"``.  The integration is fuzzyslide's ``exact`` unless
+    ``integration`` says otherwise (``"midpoint:1000"`` reproduces fuzzylite).
+
+    Raises
+    ------
+    RuleBaseError
+        Naming the line of every problem.
+    """
+    problems: list[tuple[str, str]] = []
+    name = description = ""
+    sections: list[tuple[str, str, int, dict[str, list[tuple[int, str]]]]] = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split("#", 1)[0].rstrip()
+        if not line.strip():
+            continue
+        key, sep, value = line.strip().partition(":")
+        value = value.strip()
+        if not sep:
+            problems.append((f"line {number}", f"expected 'key: value', but found {line.strip()!r}"))
+            continue
+        if not raw[:1].isspace() and key in ("Engine", "InputVariable", "OutputVariable", "RuleBlock"):
+            if key == "Engine":
+                name = value
+            sections.append((key, value, number, {}))
+            continue
+        if not sections:
+            problems.append((f"line {number}", f"'{key}' outside a section (Engine, InputVariable, ...)"))
+            continue
+        sections[-1][3].setdefault(key, []).append((number, value))
+    inputs: list[InputVariable] = []
+    outputs: list[OutputVariable] = []
+    rules: list[Rule] = []
+    operators: dict[str, str] = {}
+
+    def single(fields: dict[str, list[tuple[int, str]]], key: str, default: str = "") -> tuple[int, str]:
+        values = fields.get(key)
+        return values[-1] if values else (0, default)
+
+    def norm(fields: dict[str, list[tuple[int, str]]], key: str, target: str) -> None:
+        at, value = single(fields, key, "none")
+        if value in ("", "none"):
+            return
+        mapped = _NORMS.get(value)
+        if mapped is None:
+            problems.append((f"line {at}", f"{key}: unknown norm '{value}'; expected one of: {', '.join(_NORMS)}"))
+        else:
+            operators[target] = mapped
+
+    for kind, label, start, fields in sections:
+        if kind == "Engine":
+            description = single(fields, "description")[1]
+            continue
+        at, enabled = single(fields, "enabled", "true")
+        if enabled != "true":
+            problems.append((f"line {at}", f"{kind} '{label}' is disabled; fuzzyslide imports enabled parts only"))
+        if kind in ("InputVariable", "OutputVariable"):
+            at, bounds = single(fields, "range")
+            try:
+                low, high = (float(v) for v in bounds.split())
+            except ValueError:
+                problems.append(
+                    (f"line {at or start}", f"{kind} '{label}': expected 'range: low high', but found {bounds!r}")
+                )
+                continue
+            terms = [_term(v, f"line {n}", problems) for n, v in fields.get("term", [])]
+            if any(t is None for t in terms):
+                continue
+            pairs = [t for t in terms if t is not None]
+            locked = single(fields, "lock-range", "false")[1] == "true"
+            try:
+                if kind == "InputVariable":
+                    inputs.append(InputVariable(label, low, high, pairs, out_of_range="clip" if locked else "none"))
+                else:
+                    _, default = single(fields, "default", "nan")
+                    defuzz_line, defuzz = single(fields, "defuzzifier", "Centroid")
+                    defuzz_name = defuzz.split()[0] if defuzz.split() else "Centroid"
+                    if defuzz_name not in _DEFUZZIFIERS:
+                        problems.append(
+                            (
+                                f"line {defuzz_line}",
+                                f"unknown defuzzifier '{defuzz_name}'; expected one of: {', '.join(_DEFUZZIFIERS)}",
+                            )
+                        )
+                        continue
+                    agg_line, aggregation = single(fields, "aggregation", "Maximum")
+                    if aggregation not in _NORMS:
+                        problems.append((f"line {agg_line}", f"unknown aggregation '{aggregation}'"))
+                        continue
+                    outputs.append(
+                        OutputVariable(
+                            label,
+                            low,
+                            high,
+                            pairs,
+                            default=float(default),
+                            defuzzifier=_DEFUZZIFIERS[defuzz_name],
+                            aggregation=_NORMS[aggregation],
+                        )
+                    )
+            except (FuzzySlideError, ValueError) as exc:
+                problems.append((f"line {start}", f"{kind} '{label}': {exc}"))
+        else:
+            norm(fields, "conjunction", "conjunction")
+            norm(fields, "disjunction", "disjunction")
+            norm(fields, "implication", "implication")
+            at, activation = single(fields, "activation", "General")
+            if activation.split()[0] != "General":
+                problems.append((f"line {at}", f"activation '{activation}' is not supported (only General)"))
+            for number, statement in fields.get("rule", []):
+                try:
+                    rules.append(Rule.parse(statement))
+                except FuzzySlideError as exc:
+                    problems.append((f"line {number}", str(exc)))
+    if problems:
+        raise RuleBaseError(source, problems)
+    if integration is not None:
+        operators["integration"] = integration
+    try:
+        return MamdaniSystem(inputs, outputs, rules, name=name, description=description, **operators)
+    except BuildError as exc:
+        raise RuleBaseError(source, [("", p) for p in exc.problems]) from None
+
+
+def read_fll(path: str | os.PathLike[str], *, integration: str | None = None) -> MamdaniSystem:
+    """Read a fuzzylite ``.fll`` file (see :func:`loads_fll`)."""
+    return loads_fll(Path(path).read_text(encoding="utf-8"), source=str(path), integration=integration)
+
+
+def _number(value: float) -> str:
+    return "nan" if math.isnan(value) else repr(float(value))
+
+
+def _term_text(name: str, mf: MembershipFunction) -> str:
+    if isinstance(mf, PiecewiseLinear):
+        numbers = [v for point in mf.points for v in point]
+        kind = "Discrete"
+    elif type(mf) in _CLASS_OF:
+        kind, order = _CLASS_OF[type(mf)]
+        numbers = [getattr(mf, field) for field in order]
+    else:
+        raise FuzzySlideError(f"term '{name}': {type(mf).__name__} has no fuzzylite equivalent")
+    if mf.height != 1.0:
+        numbers.append(mf.height)
+    return f"  term: {name} {kind} " + " ".join(_number(v) for v in numbers)
+
+
+def dumps_fll(system: MamdaniSystem) -> str:
+    """The system as FLL text.
+
+    Raises
+    ------
+    FuzzySlideError
+        If a term or operator has no fuzzylite equivalent.
+    """
+    settings = system.settings
+    lines = [f"Engine: {system.name or 'fuzzyslide'}"]
+    if system.description:
+        lines.append(f"  description: {system.description}")
+    for v in system.inputs:
+        if v.out_of_range == "raise":
+            raise FuzzySlideError(f"input '{v.name}': out_of_range 'raise' has no fuzzylite equivalent")
+        lines += [
+            f"InputVariable: {v.name}",
+            "  enabled: true",
+            f"  range: {_number(v.low)} {_number(v.high)}",
+            f"  lock-range: {'true' if v.out_of_range == 'clip' else 'false'}",
+        ]
+        lines += [_term_text(n, mf) for n, mf in v.terms]
+    for out in system.outputs:
+        aggregation = out.aggregation or settings["aggregation"]
+        defuzzifier = out.defuzzifier or settings["defuzzifier"]
+        if aggregation not in _NORM_NAMES or defuzzifier not in _DEFUZZIFIER_NAMES:
+            raise FuzzySlideError(
+                f"output '{out.name}': '{aggregation}' / '{defuzzifier}' have no fuzzylite equivalent"
+            )
+        lines += [
+            f"OutputVariable: {out.name}",
+            "  enabled: true",
+            f"  range: {_number(out.low)} {_number(out.high)}",
+            "  lock-range: false",
+            f"  aggregation: {_NORM_NAMES[aggregation]}",
+            f"  defuzzifier: {_DEFUZZIFIER_NAMES[defuzzifier]}",
+            f"  default: {_number(out.default)}",
+            "  lock-previous: false",
+        ]
+        lines += [_term_text(n, mf) for n, mf in out.terms]
+    lines += ["RuleBlock: rules", "  enabled: true"]
+    for key in ("conjunction", "disjunction", "implication"):
+        if settings[key] not in _NORM_NAMES:
+            raise FuzzySlideError(f"{key} '{settings[key]}' has no fuzzylite equivalent")
+        lines.append(f"  {key}: {_NORM_NAMES[settings[key]]}")
+    lines.append("  activation: General")
+    lines += [f"  rule: {rule}" for rule in system.rules]
+    return "\n".join(lines) + "\n"
+
+
+def write_fll(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
+    """Write a fuzzylite ``.fll`` file atomically."""
+    return atomic_write_text(path, dumps_fll(system))

@@ -1,0 +1,442 @@
+"""The native rule-base file format (TOML, ``schema_version = 1``), read with :mod:`tomllib`.
+
+A complete example (the README documents every key)::
+
+    schema_version = 1
+    name = "dimmer"
+    description = "Brightness to lamp power"
+
+    [operators]                 # all optional; these are the defaults
+    conjunction = "minimum"
+    disjunction = "maximum"
+    implication = "minimum"
+    aggregation = "maximum"
+    defuzzifier = "centroid"
+    integration = "exact"
+
+    [[inputs]]
+    name = "ambient"
+    range = [0.0, 1.0]
+    out_of_range = "clip"       # clip | raise | none
+    terms = [
+        { name = "dark", shape = "triangle", parameters = [0.0, 0.25, 0.5] },
+        { name = "bright", shape = "triangle", parameters = [0.5, 0.75, 1.0] },
+    ]
+
+    [[outputs]]
+    name = "power"
+    range = [0.0, 1.0]
+    default = nan               # where no rule fires
+    terms = [
+        { name = "low", shape = "triangle", parameters = [0.0, 0.25, 0.5] },
+        { name = "high", shape = "triangle", parameters = [0.5, 0.75, 1.0], height = 1.0 },
+    ]
+
+    [[tables]]                  # rule matrices: one row of output labels per row term
+    rows = "ambient"
+    columns = "other_input"
+    output = "power"
+    row_labels = [...]
+    column_labels = [...]
+    cells = [[...], ...]        # "" or "-" leaves a cell empty
+
+    [rules]
+    statements = ["if ambient is dark then power is high", "... with 0.5"]
+
+Errors name the file and the TOML key path and say what was expected and what was
+found; all problems of a file are reported together (:class:`~fuzzyslide.errors.RuleBaseError`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tomllib
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from ._io import atomic_write_text
+from .engine import MamdaniSystem
+from .errors import BuildError, FuzzySlideError, RuleBaseError
+from .membership import MEMBERSHIP_FUNCTIONS, MembershipFunction, membership_from_params
+from .rules import Rule, RuleTable
+from .variable import InputVariable, OutputVariable
+
+__all__ = ["SCHEMA_VERSION", "dumps", "loads", "read_rulebase", "write_rulebase"]
+
+SCHEMA_VERSION = 1
+_OPERATOR_KEYS = ("conjunction", "disjunction", "implication", "aggregation", "defuzzifier", "integration")
+_TOP_KEYS = {"schema_version", "name", "description", "operators", "inputs", "outputs", "tables", "rules"}
+
+
+def _type_name(value: object) -> str:
+    return {
+        str: "a string",
+        int: "an integer",
+        float: "a number",
+        bool: "a boolean",
+        list: "an array",
+        dict: "a table",
+    }.get(type(value), type(value).__name__)
+
+
+class _Reader:
+    """Collects problems while turning parsed TOML into a system."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.problems: list[tuple[str, str]] = []
+
+    def problem(self, where: str, message: str) -> None:
+        self.problems.append((where, message))
+
+    def get(
+        self,
+        table: dict[str, Any],
+        key: str,
+        where: str,
+        kind: type | tuple[type, ...],
+        *,
+        required: bool = True,
+        default: Any = None,
+    ) -> Any:
+        path = f"{where}.{key}" if where else key
+        if key not in table:
+            if required:
+                self.problem(path, f"missing key '{key}'")
+            return default
+        value = table[key]
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        if (isinstance(value, bool) and bool not in kinds) or not isinstance(value, kinds):
+            expected = " or ".join(_type_name(k()) if k is not type(None) else "nothing" for k in kinds)
+            self.problem(path, f"expected {expected}, but found {_type_name(value)} {value!r}")
+            return default
+        return value
+
+    def number_pair(self, table: dict[str, Any], key: str, where: str) -> tuple[float, float] | None:
+        value = self.get(table, key, where, list)
+        if value is None:
+            return None
+        if len(value) != 2 or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+            self.problem(f"{where}.{key}", f"expected [low, high] (two numbers), but found {value!r}")
+            return None
+        return float(value[0]), float(value[1])
+
+    def term(self, item: Any, where: str) -> tuple[str, MembershipFunction] | None:
+        if not isinstance(item, dict):
+            self.problem(where, f"expected a table {{ name, shape, parameters }}, but found {_type_name(item)}")
+            return None
+        name = self.get(item, "name", where, str)
+        shape = self.get(item, "shape", where, str)
+        parameters = self.get(item, "parameters", where, list)
+        height = self.get(item, "height", where, (int, float), required=False, default=1.0)
+        for extra in sorted(set(item) - {"name", "shape", "parameters", "height"}):
+            self.problem(f"{where}.{extra}", "unknown key (expected name, shape, parameters, height)")
+        if name is None or shape is None or parameters is None:
+            return None
+        if shape not in MEMBERSHIP_FUNCTIONS:
+            known = ", ".join(sorted(MEMBERSHIP_FUNCTIONS))
+            self.problem(f"{where}.shape", f"unknown shape '{shape}'; expected one of: {known}")
+            return None
+        try:
+            return name, membership_from_params(shape, parameters, height=float(height))
+        except (FuzzySlideError, TypeError, ValueError) as exc:
+            self.problem(f"{where}.parameters", str(exc))
+            return None
+
+    def variable(self, table: Any, where: str, *, output: bool) -> InputVariable | OutputVariable | None:
+        if not isinstance(table, dict):
+            self.problem(where, f"expected a table, but found {_type_name(table)}")
+            return None
+        allowed = {"name", "range", "terms", "description"} | (
+            {"default", "defuzzifier", "aggregation"} if output else {"out_of_range"}
+        )
+        for extra in sorted(set(table) - allowed):
+            self.problem(f"{where}.{extra}", f"unknown key (expected one of: {', '.join(sorted(allowed))})")
+        name = self.get(table, "name", where, str)
+        bounds = self.number_pair(table, "range", where)
+        items = self.get(table, "terms", where, list, default=[])
+        terms = [self.term(item, f"{where}.terms[{k}]") for k, item in enumerate(items)]
+        if name is None or bounds is None or any(t is None for t in terms):
+            return None
+        pairs = [t for t in terms if t is not None]
+        try:
+            if output:
+                return OutputVariable(
+                    name,
+                    *bounds,
+                    pairs,
+                    default=self.get(table, "default", where, (int, float), required=False, default=math.nan),
+                    defuzzifier=self.get(table, "defuzzifier", where, str, required=False),
+                    aggregation=self.get(table, "aggregation", where, str, required=False),
+                )
+            policy = self.get(table, "out_of_range", where, str, required=False, default="clip")
+            return InputVariable(name, *bounds, pairs, out_of_range=policy)
+        except FuzzySlideError as exc:
+            self.problem(where, str(exc))
+            return None
+
+    def table(self, item: Any, where: str, labels: dict[str, tuple[str, ...]]) -> RuleTable | None:
+        if not isinstance(item, dict):
+            self.problem(where, f"expected a table, but found {_type_name(item)}")
+            return None
+        keys = {"rows", "columns", "output", "row_labels", "column_labels", "cells", "weights"}
+        for extra in sorted(set(item) - keys):
+            self.problem(f"{where}.{extra}", f"unknown key (expected one of: {', '.join(sorted(keys))})")
+        rows = self.get(item, "rows", where, str)
+        columns = self.get(item, "columns", where, str)
+        output = self.get(item, "output", where, str)
+        row_labels = self.get(item, "row_labels", where, list)
+        column_labels = self.get(item, "column_labels", where, list)
+        cells = self.get(item, "cells", where, list)
+        weights = self.get(item, "weights", where, list, required=False)
+        if None in (rows, columns, output, row_labels, column_labels, cells):
+            return None
+        before = len(self.problems)
+        for role, variable, given in (("rows", rows, row_labels), ("columns", columns, column_labels)):
+            if variable not in labels:
+                self.problem(
+                    f"{where}.{role}", f"'{variable}' is not a variable of this file; variables: {', '.join(labels)}"
+                )
+                continue
+            for k, label in enumerate(given):
+                if label not in labels[variable]:
+                    self.problem(
+                        f"{where}.{role[:-1]}_labels[{k}]",
+                        f"'{label}' is not a term of '{variable}'; its terms: {', '.join(labels[variable])}",
+                    )
+        if output not in labels:
+            self.problem(f"{where}.output", f"'{output}' is not a variable of this file")
+        if len(cells) != len(row_labels):
+            self.problem(
+                f"{where}.cells", f"expected {len(row_labels)} rows (one per row label), but found {len(cells)}"
+            )
+        out_terms = labels.get(output, ())
+        clean: list[tuple[str | None, ...]] = []
+        for i, row in enumerate(cells):
+            if not isinstance(row, list):
+                self.problem(f"{where}.cells[{i}]", f"expected an array of labels, but found {_type_name(row)}")
+                continue
+            if len(row) != len(column_labels):
+                label = row_labels[i] if i < len(row_labels) else f"#{i + 1}"
+                self.problem(
+                    f"{where}.cells[{i}]",
+                    f"row {label}: expected {len(column_labels)} cells (one per column label), but found {len(row)}",
+                )
+            values: list[str | None] = []
+            for j, cell in enumerate(row):
+                if not isinstance(cell, str):
+                    self.problem(f"{where}.cells[{i}][{j}]", f"expected a label string, but found {cell!r}")
+                    values.append(None)
+                elif cell in ("", "-"):
+                    values.append(None)
+                else:
+                    if out_terms and cell not in out_terms:
+                        self.problem(
+                            f"{where}.cells[{i}][{j}]",
+                            f"'{cell}' is not a term of output '{output}'; its terms: {', '.join(out_terms)}",
+                        )
+                    values.append(cell)
+            clean.append(tuple(values))
+        if len(self.problems) > before:
+            return None
+        try:
+            return RuleTable(
+                rows,
+                columns,
+                output,
+                tuple(row_labels),
+                tuple(column_labels),
+                tuple(clean),
+                None if weights is None else tuple(tuple(r) for r in weights),
+            )
+        except (FuzzySlideError, TypeError, ValueError) as exc:
+            self.problem(where, str(exc))
+            return None
+
+
+def loads(text: str, *, source: str = "<string>", integration: str | None = None) -> MamdaniSystem:
+    """Read a system from native TOML text.
+
+    Parameters
+    ----------
+    text
+        The file's content.
+    source
+        Name used in error messages (the file path).
+    integration
+        Override the file's integration scheme.
+
+    Raises
+    ------
+    RuleBaseError
+        With every problem found, each naming the key path.
+    """
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise RuleBaseError(source, [("", f"not valid TOML: {exc}")]) from None
+    reader = _Reader(source)
+    version = reader.get(data, "schema_version", "", int)
+    if version is not None and version != SCHEMA_VERSION:
+        reader.problem("schema_version", f"expected {SCHEMA_VERSION}, but found {version}")
+    for extra in sorted(set(data) - _TOP_KEYS):
+        reader.problem(extra, f"unknown key (expected one of: {', '.join(sorted(_TOP_KEYS))})")
+    name = reader.get(data, "name", "", str, required=False, default="")
+    description = reader.get(data, "description", "", str, required=False, default="")
+    operators = reader.get(data, "operators", "", dict, required=False, default={})
+    options: dict[str, str] = {}
+    for key, value in operators.items():
+        if key not in _OPERATOR_KEYS:
+            reader.problem(f"operators.{key}", f"unknown key (expected one of: {', '.join(_OPERATOR_KEYS)})")
+        elif not isinstance(value, str):
+            reader.problem(f"operators.{key}", f"expected a string, but found {_type_name(value)} {value!r}")
+        else:
+            options[key] = value
+    if integration is not None:
+        options["integration"] = integration
+    inputs = [
+        reader.variable(v, f"inputs[{k}]", output=False)
+        for k, v in enumerate(reader.get(data, "inputs", "", list, default=[]))
+    ]
+    outputs = [
+        reader.variable(v, f"outputs[{k}]", output=True)
+        for k, v in enumerate(reader.get(data, "outputs", "", list, default=[]))
+    ]
+    labels = {v.name: v.term_names for v in (*inputs, *outputs) if v is not None}
+    rules: list[Rule | RuleTable | str] = []
+    for k, item in enumerate(reader.get(data, "tables", "", list, required=False, default=[])):
+        table = reader.table(item, f"tables[{k}]", labels)
+        if table is not None:
+            rules.append(table)
+    section = reader.get(data, "rules", "", dict, required=False, default={})
+    for extra in sorted(set(section) - {"statements"}):
+        reader.problem(f"rules.{extra}", "unknown key (expected statements)")
+    for k, statement in enumerate(reader.get(section, "statements", "rules", list, required=False, default=[])):
+        if not isinstance(statement, str):
+            reader.problem(f"rules.statements[{k}]", f"expected a rule statement string, but found {statement!r}")
+            continue
+        try:
+            rules.append(Rule.parse(statement))
+        except FuzzySlideError as exc:
+            reader.problem(f"rules.statements[{k}]", str(exc))
+    if reader.problems or any(v is None for v in (*inputs, *outputs)):
+        raise RuleBaseError(source, reader.problems)
+    try:
+        return MamdaniSystem(
+            [v for v in inputs if isinstance(v, InputVariable)],
+            [v for v in outputs if isinstance(v, OutputVariable)],
+            rules,
+            name=name,
+            description=description,
+            **options,
+        )
+    except BuildError as exc:
+        raise RuleBaseError(source, [("", p) for p in exc.problems]) from None
+
+
+def read_rulebase(path: str | os.PathLike[str], *, integration: str | None = None) -> MamdaniSystem:
+    """Read a native ``.toml`` rule base.
+
+    Raises
+    ------
+    RuleBaseError
+        If the file is malformed (every problem, with key paths).
+    OSError
+        If it cannot be read.
+    """
+    return loads(Path(path).read_text(encoding="utf-8"), source=str(path), integration=integration)
+
+
+def _value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "nan"
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    if isinstance(value, list | tuple):
+        return "[" + ", ".join(_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {type(value).__name__} to TOML")
+
+
+def _term_line(name: str, mf: MembershipFunction) -> str:
+    spec = mf.to_dict()
+    parts = [f"name = {_value(name)}", f"shape = {_value(spec['shape'])}", f"parameters = {_value(spec['parameters'])}"]
+    if "height" in spec:
+        parts.append(f"height = {_value(spec['height'])}")
+    return "    { " + ", ".join(parts) + " },"
+
+
+def _variable_lines(v: InputVariable | OutputVariable, header: str) -> Iterator[str]:
+    yield f"[[{header}]]"
+    yield f"name = {_value(v.name)}"
+    yield f"range = [{_value(v.low)}, {_value(v.high)}]"
+    if isinstance(v, InputVariable):
+        yield f"out_of_range = {_value(v.out_of_range)}"
+    else:
+        yield f"default = {_value(v.default)}"
+        if v.defuzzifier:
+            yield f"defuzzifier = {_value(v.defuzzifier)}"
+        if v.aggregation:
+            yield f"aggregation = {_value(v.aggregation)}"
+    yield "terms = ["
+    yield from (_term_line(name, mf) for name, mf in v.terms)
+    yield "]"
+    yield ""
+
+
+def dumps(system: MamdaniSystem, *, header: str = "") -> str:
+    """The system as native TOML text (tables as aligned matrices).
+
+    Parameters
+    ----------
+    header
+        Comment lines to put first (say where the rule base comes from).
+    """
+    lines = [f"# {line}" if line else "#" for line in header.splitlines()]
+    lines += [f"schema_version = {SCHEMA_VERSION}", f"name = {_value(system.name)}"]
+    if system.description:
+        lines.append(f"description = {_value(system.description)}")
+    lines += ["", "[operators]"]
+    lines += [f"{key} = {_value(value)}" for key, value in system.settings.items()]
+    lines.append("")
+    for source in system.inputs:
+        lines += list(_variable_lines(source, "inputs"))
+    for target in system.outputs:
+        lines += list(_variable_lines(target, "outputs"))
+    for table in system.rule_tables:
+        lines += [
+            "[[tables]]",
+            f"rows = {_value(table.row_variable)}",
+            f"columns = {_value(table.column_variable)}",
+            f"output = {_value(table.output_variable)}",
+            f"row_labels = {_value(list(table.row_labels))}",
+            f"column_labels = {_value(list(table.column_labels))}",
+            "cells = [",
+        ]
+        width = max(len(c or "-") for row in table.cells for c in row) + 2
+        for label, row in zip(table.row_labels, table.cells, strict=True):
+            cells = ", ".join(_value(c or "-").rjust(width) for c in row)
+            lines.append(f"    [{cells}],  # {label}")
+        lines.append("]")
+        if table.weights is not None:
+            lines.append(f"weights = {_value([list(r) for r in table.weights])}")
+        lines.append("")
+    if system.statements:
+        lines += ["[rules]", "statements = ["]
+        lines += [f"    {_value(str(rule))}," for rule in system.statements]
+        lines += ["]", ""]
+    return "\n".join(lines)
+
+
+def write_rulebase(system: MamdaniSystem, path: str | os.PathLike[str], *, header: str = "") -> Path:
+    """Write a native ``.toml`` rule base atomically."""
+    return atomic_write_text(path, dumps(system, header=header))
