@@ -7,7 +7,8 @@ The main entry points:
 - :mod:`fuzzyslide.membership` -- membership functions;
 - :class:`InputVariable`, :class:`OutputVariable` -- linguistic variables;
 - :class:`Rule`, :class:`RuleTable`, :func:`skew_symmetric_table` -- rules;
-- :mod:`fuzzyslide.norms`, :mod:`fuzzyslide.defuzzify` -- operator registries.
+- :mod:`fuzzyslide.norms`, :mod:`fuzzyslide.defuzzify` -- operator registries;
+- :func:`load`, :func:`save` -- rule-base files (``.toml``, ``.fll``, ``.fis``).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 from .defuzzify import DEFUZZIFIERS
 from .engine import InferenceResult, MamdaniSystem
 from .errors import BuildError, EvaluationError, FuzzySlideError, ParameterError, UnknownNameError
+from .files import load, save
 from .membership import (
     MEMBERSHIP_FUNCTIONS,
     Bell,
@@ -67,6 +69,8 @@ __all__ = [
     "UnknownNameError",
     "ZShape",
     "__version__",
+    "load",
+    "save",
     "skew_symmetric_table",
     "triangular_partition",
 ]

@@ -146,3 +146,16 @@ def test_save_load_any_pair_of_formats(first: str, second: str) -> None:
         a = save(system, Path(folder) / f"a.{first}")
         b = save(load(a), Path(folder) / f"b.{second}")
         _agree(system, load(b))
+
+
+def test_the_readme_example_is_a_valid_rule_base() -> None:
+    """The README's complete example of the native format loads and evaluates (the docs stay true)."""
+    import fuzzyslide
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    example = text.split("```toml\n", 1)[1].split("```", 1)[0]
+    system = loads(example, source="README.md")
+    assert system.input_names == ("e", "de")
+    assert len(system.rules) == 9  # eight cells and one statement
+    assert fuzzyslide.load is load
+    assert -1.0 <= float(system.evaluate({"e": 0.5, "de": -0.2})["u"]) <= 1.0
