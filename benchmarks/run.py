@@ -242,6 +242,8 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
                     outputs[lib.name] = values
     print(file=sys.stderr)
 
+    report_lookup = _lookup_benchmarks(repeats, 10_000 if dry_run else 1_000_000, scalar_calls, dry_run)
+
     reference = outputs[libraries[0].name]
     report: dict[str, Any] = {
         "settings": {"repeats": repeats, "grid": grid_n, "random": random_n},
@@ -256,7 +258,62 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
             "max_abs_error_vs_exact": error,
             "grid_points_checked": len(values),
         }
+    report["lookup"] = report_lookup
     return report
+
+
+def _lookup_benchmarks(repeats: int, n: int, scalar_calls: int, dry_run: bool) -> dict[str, Any]:
+    """LookupTable on n points against scipy's RegularGridInterpolator and a plain numpy bilinear."""
+    from scipy.interpolate import RegularGridInterpolator
+
+    from fuzzyslide.lookup import compile_lookup
+
+    system = paper_system()
+    grid = 11 if dry_run else 101
+    start = time.perf_counter()
+    table = compile_lookup(system, grid=grid, refinement=1)
+    compile_values = time.perf_counter() - start
+    start = time.perf_counter()
+    compile_lookup(system, grid=grid)
+    compile_measured = time.perf_counter() - start
+    rng = np.random.default_rng(1)
+    points = rng.uniform(-1.0, 1.0, size=(n, 2))
+    scipy_interp = RegularGridInterpolator((table.row_breakpoints, table.column_breakpoints), table.values)
+    rows, cols, values = table.row_breakpoints, table.column_breakpoints, table.values
+
+    def plain(p: np.ndarray) -> np.ndarray:
+        i = np.clip(np.searchsorted(rows, p[:, 0]) - 1, 0, rows.size - 2)
+        j = np.clip(np.searchsorted(cols, p[:, 1]) - 1, 0, cols.size - 2)
+        t = (p[:, 0] - rows[i]) / (rows[i + 1] - rows[i])
+        u = (p[:, 1] - cols[j]) / (cols[j + 1] - cols[j])
+        return (1 - t) * ((1 - u) * values[i, j] + u * values[i, j + 1]) + t * (
+            (1 - u) * values[i + 1, j] + u * values[i + 1, j + 1]
+        )
+
+    candidates = {
+        "fuzzyslide LookupTable": lambda: table.evaluate(points),
+        "scipy RegularGridInterpolator": lambda: scipy_interp(points),
+        "numpy bilinear (reference)": lambda: plain(points),
+    }
+    timings: dict[str, list[float]] = {k: [] for k in candidates}
+    for _ in range(max(repeats, 3)):
+        for key, call in candidates.items():
+            start = time.perf_counter()
+            call()
+            timings[key].append(time.perf_counter() - start)
+    calls = [(float(a), float(b)) for a, b in points[:scalar_calls]]
+    start = time.perf_counter()
+    for a, b in calls:
+        table.evaluate({"s": a, "ds": b})
+    scalar = (time.perf_counter() - start) / len(calls)
+    return {
+        "points": n,
+        "points_per_second": {k: n / statistics.median(v) for k, v in timings.items()},
+        "scalar_seconds": scalar,
+        "compile_grid": grid,
+        "compile_values_seconds": compile_values,
+        "compile_with_error_measurement_seconds": compile_measured,
+    }
 
 
 def _format(report: dict[str, Any]) -> str:
@@ -287,10 +344,22 @@ def _format(report: dict[str, Any]) -> str:
     }
     if notes:
         lines += ["", *(f"- {k}: {v}" for k, v in notes.items())]
+    lookup = report["lookup"]
+    ours_rate = lookup["points_per_second"]["fuzzyslide LookupTable"]
+    size = lookup["compile_grid"]
+    lines += ["", f"Lookup tables ({size}×{size} from the 121-rule system; {lookup['points']:,} random points):", ""]
+    lines += ["| interpolator | points/s | fuzzyslide's rate / its rate |", "|---|---:|---:|"]
+    for key, rate in lookup["points_per_second"].items():
+        lines.append(f"| {key} | {rate:.3g} | {ours_rate / rate:.2f}× |")
     lines += [
         "",
-        "Not yet measured (they arrive with their features): LookupTable on 10^6 points, the controller in the",
-        "loop (20 s DDMR scenario), Monte-Carlo throughput.",
+        f"- scalar lookup call: {lookup['scalar_seconds'] * 1e6:.2f} µs",
+        f"- compile {lookup['compile_grid']}×{lookup['compile_grid']} (exact): values "
+        f"{lookup['compile_values_seconds']:.2f} s; with the error measurement on the ×8 refined grid "
+        f"{lookup['compile_with_error_measurement_seconds']:.2f} s",
+        "",
+        "Not yet measured (they arrive with their features): the controller in the loop (20 s DDMR",
+        "scenario), Monte-Carlo throughput.",
     ]
     return "\n".join(lines)
 

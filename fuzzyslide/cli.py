@@ -8,8 +8,10 @@ status (2 for bad input), never a traceback.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -53,13 +55,18 @@ def _demo(args: argparse.Namespace) -> int:
 def _load(path: str, integration: str | None = None) -> MamdaniSystem:
     from .files import load
 
-    return load(path, integration=integration)
+    system = load(path, integration=integration)
+    if not isinstance(system, MamdaniSystem):
+        raise ParameterError(f"{path}: a lookup table; this command needs a rule base (.toml, .fll, .fis)")
+    return system
 
 
 def _show(args: argparse.Namespace) -> int:
     system = _load(args.file)
-    print(f"{system.name or '(unnamed)'}: {len(system.inputs)} inputs, {len(system.outputs)} outputs, "
-          f"{len(system.rules)} rules")  # fmt: skip
+    print(
+        f"{system.name or '(unnamed)'}: {len(system.inputs)} inputs, {len(system.outputs)} outputs, "
+        f"{len(system.rules)} rules"
+    )
     if system.description:
         print(system.description)
     print("operators: " + ", ".join(f"{k}={v}" for k, v in system.settings.items()))
@@ -72,8 +79,9 @@ def _show(args: argparse.Namespace) -> int:
                 height = f", height {mf.height:g}" if mf.height != 1.0 else ""
                 print(f"  {name:<12} {mf.key}({params}){height}")
     for k, table in enumerate(system.rule_tables, start=1):
-        print(f"\ntable {k}: {table.output_variable} by {table.row_variable} (rows) and "
-              f"{table.column_variable} (columns)")  # fmt: skip
+        print(
+            f"\ntable {k}: {table.output_variable} by {table.row_variable} (rows) and {table.column_variable} (columns)"
+        )
         print(table.format())
     if system.statements:
         print("\nrules:")
@@ -108,7 +116,7 @@ def _parse_assignments(items: list[str]) -> dict[str, float]:
 
 
 def _eval(args: argparse.Namespace) -> int:
-    system = _load(args.file, args.integration)
+    system = _load_any(args.file, args.integration)
     if bool(args.input) == bool(args.csv):
         raise EvaluationError("give either --input NAME=VALUE ... or --csv FILE")
     if args.input:
@@ -210,7 +218,7 @@ def _generate(args: argparse.Namespace) -> int:
 def _plot(args: argparse.Namespace) -> int:
     from . import plotting
 
-    system = _load(args.file, args.integration)
+    system = _load_any(args.file, args.integration) if args.kind == "surface" else _load(args.file)
     try:
         if args.kind == "terms":
             path = plotting.plot_terms(system, args.output)
@@ -221,6 +229,131 @@ def _plot(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise ParameterError(f"{args.file}: {exc}") from None
     print(f"wrote {path}")
+    return EXIT_OK
+
+
+def _load_any(path: str, integration: str | None = None) -> Any:
+    """A rule base or a lookup file (``.csv``/``.json`` are lookups)."""
+    if path.endswith((".csv", ".json")):
+        from .lookup import read_lookup
+
+        return read_lookup(path)
+    return _load(path, integration)
+
+
+def _grid(text: str) -> int | tuple[int, int]:
+    rows, sep, cols = text.lower().partition("x")
+    try:
+        return (int(rows), int(cols)) if sep else int(rows)
+    except ValueError:
+        raise ParameterError(f"--grid: expected N or NxM, but got {text!r}") from None
+
+
+def _numbers(text: str, what: str) -> list[float]:
+    try:
+        return [float(v) for v in _split(text, what)]
+    except ValueError:
+        raise ParameterError(f"{what}: expected comma-separated numbers, but got {text!r}") from None
+
+
+def _compile(args: argparse.Namespace, extra: list[str]) -> int:
+    from pathlib import Path
+
+    from .lookup import compile_lookup, read_lookup, sha256_of, write_lookup
+
+    if args.check:
+        lookup_path = Path(args.rulebase)
+        table = read_lookup(lookup_path)
+        recorded = table.provenance.get("source_path")
+        if not recorded or "source_sha256" not in table.provenance:
+            raise ParameterError(f"{lookup_path}: records no source rule base (it was not compiled by fuzzyslide)")
+        source = lookup_path.parent / recorded
+        if not source.exists():
+            raise ParameterError(f"{lookup_path}: its rule base {source} does not exist")
+        if sha256_of(source) != table.provenance["source_sha256"]:
+            print(f"{lookup_path}: stale: {source} changed since it was compiled; run fuzzyslide compile again")
+            return EXIT_PROBLEMS
+        print(f"{lookup_path}: fresh ({source} unchanged)")
+        return EXIT_OK
+    if not args.output:
+        raise ParameterError("compile needs -o OUT (or --check LOOKUP)")
+    system = _load(args.rulebase)
+    breakpoints: dict[str, list[float]] = {}
+    k = 0
+    while k < len(extra):
+        item = extra[k]
+        if not item.startswith("--breakpoints-"):
+            raise ParameterError(f"unknown option {item!r}")
+        name, sep, value = item[len("--breakpoints-") :].partition("=")
+        if not sep:
+            if k + 1 >= len(extra):
+                raise ParameterError(f"{item}: expected a comma-separated list of numbers")
+            value = extra[k + 1]
+            k += 1
+        if name not in system.input_names:
+            raise ParameterError(
+                f"--breakpoints-{name}: '{name}' is not an input; inputs: {', '.join(system.input_names)}"
+            )
+        breakpoints[name] = _numbers(value, f"--breakpoints-{name}")
+        k += 1
+    names = system.input_names
+    target = Path(args.output)
+    relative = os.path.relpath(Path(args.rulebase).resolve(), target.resolve().parent)
+    table = compile_lookup(
+        system,
+        output=args.output_name,
+        row_breakpoints=breakpoints.get(names[0]) if len(names) == 2 else None,
+        column_breakpoints=breakpoints.get(names[1]) if len(names) == 2 else None,
+        grid=_grid(args.grid) if args.grid else None,
+        tolerance=args.tolerance,
+        integration=args.integration,
+        source_path=args.rulebase,
+    )
+    table.provenance["source_path"] = relative
+    write_lookup(table, target, format=args.format)
+    error = table.provenance["max_interpolation_error"]
+    print(
+        f"wrote {target}: {table.values.shape[0]}x{table.values.shape[1]} table of {table.output}, "
+        f"max interpolation error {error:.3g} (grid refined x8)"
+    )
+    return EXIT_OK
+
+
+def _compare(args: argparse.Namespace) -> int:
+    first, second = _load_any(args.first), _load_any(args.second)
+    names = list(first.input_names)
+    if sorted(names) != sorted(second.input_names) or len(names) != 2:
+        raise ParameterError(
+            f"compare needs two two-input maps with the same inputs, but got {names} and {list(second.input_names)}"
+        )
+    output = first.output_names[0]
+    if output not in second.output_names:
+        raise ParameterError(f"'{output}' is not an output of {args.second}")
+
+    def span(thing: Any, k: int) -> tuple[float, float]:
+        if hasattr(thing, "row_breakpoints"):
+            axis = thing.row_breakpoints if thing.input_names[0] == names[k] else thing.column_breakpoints
+            return float(axis[0]), float(axis[-1])
+        v = thing.inputs[list(thing.input_names).index(names[k])]
+        return v.low, v.high
+
+    bounds = [
+        (max(span(first, k)[0], span(second, k)[0]), min(span(first, k)[1], span(second, k)[1])) for k in range(2)
+    ]
+    axes = [np.linspace(lo, hi, args.grid) for lo, hi in bounds]
+    grid = np.meshgrid(*axes, indexing="ij")
+    points = {names[0]: grid[0], names[1]: grid[1]}
+    difference = np.abs(first.evaluate(points)[output] - second.evaluate(points)[output])
+    k = int(np.nanargmax(difference))
+    i, j = np.unravel_index(k, difference.shape)
+    print(f"{output}: {args.first} vs {args.second} on a {args.grid}x{args.grid} grid")
+    print(f"  max |difference| {difference.max():.6g} at {names[0]}={axes[0][i]:.6g}, {names[1]}={axes[1][j]:.6g}")
+    print(f"  mean |difference| {np.nanmean(difference):.6g}")
+    if args.plot:
+        from .plotting import plot_difference
+
+        plot_difference(axes, difference, names, args.plot, title=f"|{args.first} - {args.second}| ({output})")
+        print(f"wrote {args.plot}")
     return EXIT_OK
 
 
@@ -292,6 +425,25 @@ def _parser() -> argparse.ArgumentParser:
     plot.add_argument("--grid", type=int, default=101, help="surface grid points per axis (default 101)")
     plot.add_argument("--integration", metavar="SCHEME", help="exact, linspace:N or midpoint:N")
     plot.set_defaults(handler=_plot)
+
+    comp = command("compile", "compile a two-input rule base to a lookup table (CSV, JSON or a C header)")
+    comp.add_argument("rulebase", help=files + " (with --check: the lookup file)")
+    comp.add_argument("-o", "--output", metavar="OUT", help="lookup file: .csv, .json, or .h with --format c")
+    comp.add_argument("--output-name", metavar="NAME", help="which output (default the first)")
+    comp.add_argument("--grid", metavar="N|NxM", help="uniform grid (default: the input terms' peaks)")
+    comp.add_argument("--tolerance", type=float, metavar="TOL", help="smallest uniform grid with error below TOL")
+    comp.add_argument("--integration", metavar="SCHEME", help="exact, linspace:N or midpoint:N")
+    comp.add_argument("--format", choices=("csv", "json", "c"), help="default from the extension")
+    comp.add_argument("--check", action="store_true", help="exit 1 if the rule base changed since compiling")
+    comp.epilog = "Explicit grids: --breakpoints-<input> v1,v2,... (one per input)."
+    comp.set_defaults(handler=_compile, takes_extra=True)
+
+    compare = command("compare", "compare two lookups or a lookup and a rule base: max/mean difference")
+    compare.add_argument("first")
+    compare.add_argument("second")
+    compare.add_argument("--grid", type=int, default=201, help="evaluation grid per axis (default 201)")
+    compare.add_argument("--plot", metavar="PNG", help="heat map of the difference")
+    compare.set_defaults(handler=_compare)
     return parser
 
 
@@ -305,11 +457,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = _parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra and not getattr(args, "takes_extra", False):
+            parser.parse_args(argv)  # reports the unknown arguments and exits 2
     except SystemExit as exc:  # argparse exits on --help (0) and on usage errors (2)
         return int(exc.code or 0)
-    handler: Callable[[argparse.Namespace], int] = args.handler
     try:
+        if getattr(args, "takes_extra", False):
+            return int(args.handler(args, extra))
+        handler: Callable[[argparse.Namespace], int] = args.handler
         return handler(args)
     except FuzzySlideError as exc:
         print(f"fuzzyslide {args.command}: error: {exc}", file=sys.stderr)

@@ -4,6 +4,7 @@
 ``.toml``  fuzzyslide's native rule-base format
 ``.fll``   fuzzylite
 ``.fis``   MATLAB Fuzzy Logic Toolbox (version 2 text)
+``.csv``   a lookup table (also ``.json``)
 =========  ==========================================
 """
 
@@ -14,10 +15,11 @@ from pathlib import Path
 
 from .engine import MamdaniSystem
 from .errors import FuzzySlideError
+from .lookup import LookupTable
 
 __all__ = ["FORMATS", "load", "save"]
 
-FORMATS = ("toml", "fll", "fis")
+FORMATS = ("toml", "fll", "fis", "csv", "json")
 
 
 def _format(path: str | os.PathLike[str], given: str | None) -> str:
@@ -30,8 +32,12 @@ def _format(path: str | os.PathLike[str], given: str | None) -> str:
     return kind
 
 
-def load(path: str | os.PathLike[str], *, format: str | None = None, integration: str | None = None) -> MamdaniSystem:
-    """Read a system from a ``.toml``, ``.fll`` or ``.fis`` file.
+def load(
+    path: str | os.PathLike[str], *, format: str | None = None, integration: str | None = None
+) -> MamdaniSystem | LookupTable:
+    """Read a system from a ``.toml``, ``.fll`` or ``.fis`` file, or a lookup table from ``.csv``/``.json``.
+
+    Both have the same ``evaluate`` interface.
 
     Parameters
     ----------
@@ -50,6 +56,10 @@ def load(path: str | os.PathLike[str], *, format: str | None = None, integration
         If the file cannot be read.
     """
     kind = _format(path, format)
+    if kind in ("csv", "json"):
+        from .lookup import read_lookup
+
+        return read_lookup(path)
     if kind == "toml":
         from .rulebase import read_rulebase
 
@@ -63,12 +73,20 @@ def load(path: str | os.PathLike[str], *, format: str | None = None, integration
     return read_fis(path, integration=integration)
 
 
-def save(system: MamdaniSystem, path: str | os.PathLike[str], *, format: str | None = None, header: str = "") -> Path:
-    """Write a system atomically in the format of the extension (or ``format``).
+def save(
+    system: MamdaniSystem | LookupTable, path: str | os.PathLike[str], *, format: str | None = None, header: str = ""
+) -> Path:
+    """Write a system (or a lookup table) atomically in the format of the extension (or ``format``).
 
     ``header`` becomes leading comment lines in the native format.
     """
     kind = _format(path, format)
+    if isinstance(system, LookupTable) or kind in ("csv", "json"):
+        from .lookup import write_lookup
+
+        if not isinstance(system, LookupTable):
+            raise FuzzySlideError(f"{path}: .csv/.json files hold lookup tables; compile the system first")
+        return write_lookup(system, path, format=kind)
     if kind == "toml":
         from .rulebase import write_rulebase
 

@@ -478,10 +478,19 @@ def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFun
         x1, x2 = nodes[..., 0], nodes[..., 1]
         y1, y2 = values[..., 0], values[..., 1]
         positive = width > 0
-        slope = np.zeros_like(width)
-        np.divide(y2 - y1, x2 - x1, out=slope, where=positive)
-        f_left = np.where(positive, y1 + slope * (left - x1), 0.0)
-        f_right = np.where(positive, y1 + slope * (right - x1), 0.0)
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            slope = (y2 - y1) / (x2 - x1)
+            f_left = y1 + slope * (left - x1)
+            f_right = y1 + slope * (right - x1)
+        # Pieces too narrow for a slope (sub-normal widths) are flat at their mean: their
+        # area is below rounding either way.
+        flat = ~(np.isfinite(f_left) & np.isfinite(f_right))
+        if flat.any():
+            mean = 0.5 * (y1 + y2)
+            f_left = np.where(flat, mean, f_left)
+            f_right = np.where(flat, mean, f_right)
+        f_left = np.where(positive, f_left, 0.0)
+        f_right = np.where(positive, f_right, 0.0)
     else:
         nodes = left[..., None] + width[..., None] * plan.gauss_nodes
         values = function(nodes.reshape(n, -1), levels).reshape(nodes.shape)

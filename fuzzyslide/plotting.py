@@ -9,9 +9,10 @@ from typing import Any
 
 import numpy as np
 
+from ._typing import FloatArray
 from .engine import MamdaniSystem
 
-__all__ = ["plot_surface", "plot_table", "plot_terms", "save_figure"]
+__all__ = ["plot_difference", "plot_surface", "plot_table", "plot_terms", "save_figure"]
 
 
 def _pyplot() -> Any:
@@ -56,7 +57,7 @@ def plot_terms(system: MamdaniSystem, path: str | os.PathLike[str], *, samples: 
 
 
 def plot_surface(
-    system: MamdaniSystem,
+    system: Any,
     path: str | os.PathLike[str],
     *,
     output: str | None = None,
@@ -70,28 +71,34 @@ def plot_surface(
     ValueError
         If the system does not have exactly two inputs.
     """
-    if len(system.inputs) != 2:
-        raise ValueError(f"a control surface needs exactly two inputs, but the system has {len(system.inputs)}")
+    if len(system.input_names) != 2:
+        raise ValueError(f"a control surface needs exactly two inputs, but the system has {len(system.input_names)}")
     plt = _pyplot()
     name = output or system.output_names[0]
-    row, column = system.inputs
-    xs = np.linspace(row.low, row.high, grid)
-    ys = np.linspace(column.low, column.high, grid)
+    row_name, column_name = system.input_names
+    if hasattr(system, "row_breakpoints"):  # a lookup table
+        (row_low, row_high) = (float(system.row_breakpoints[0]), float(system.row_breakpoints[-1]))
+        (column_low, column_high) = (float(system.column_breakpoints[0]), float(system.column_breakpoints[-1]))
+    else:
+        row_low, row_high = system.inputs[0].low, system.inputs[0].high
+        column_low, column_high = system.inputs[1].low, system.inputs[1].high
+    xs = np.linspace(row_low, row_high, grid)
+    ys = np.linspace(column_low, column_high, grid)
     grid_x, grid_y = np.meshgrid(xs, ys, indexing="ij")
-    values = system.evaluate({row.name: grid_x, column.name: grid_y}, integration=integration)[name]
+    values = system.evaluate({row_name: grid_x, column_name: grid_y}, integration=integration)[name]
     figure = plt.figure(figsize=(12, 5))
     ax3 = figure.add_subplot(1, 2, 1, projection="3d")
     ax3.plot_surface(grid_x, grid_y, values, cmap="viridis", linewidth=0)
-    ax3.set_xlabel(row.name)
-    ax3.set_ylabel(column.name)
+    ax3.set_xlabel(row_name)
+    ax3.set_ylabel(column_name)
     ax3.set_zlabel(name)
     ax = figure.add_subplot(1, 2, 2)
     mesh = ax.pcolormesh(grid_x, grid_y, values, cmap="viridis", shading="auto")
     ax.contour(grid_x, grid_y, values, levels=15, colors="k", linewidths=0.5)
-    ax.set_xlabel(row.name)
-    ax.set_ylabel(column.name)
+    ax.set_xlabel(row_name)
+    ax.set_ylabel(column_name)
     figure.colorbar(mesh, ax=ax, label=name)
-    figure.suptitle(f"{system.name or 'system'}: {name}({row.name}, {column.name})")
+    figure.suptitle(f"{system.name or 'system'}: {name}({row_name}, {column_name})")
     figure.tight_layout()
     return save_figure(figure, path)
 
@@ -124,5 +131,21 @@ def plot_table(system: MamdaniSystem, path: str | os.PathLike[str], *, table: in
     ax.xaxis.set_label_position("top")
     ax.xaxis.tick_top()
     ax.set_title(f"{rules.output_variable} ({system.name or 'rule table'})", pad=30)
+    figure.tight_layout()
+    return save_figure(figure, path)
+
+
+def plot_difference(
+    axes: list[FloatArray], difference: FloatArray, names: list[str], path: str | os.PathLike[str], *, title: str
+) -> Path:
+    """Heat map of ``|A - B|`` on a grid (rows: ``names[0]``)."""
+    plt = _pyplot()
+    figure, ax = plt.subplots(figsize=(6.5, 5))
+    grid_x, grid_y = np.meshgrid(axes[0], axes[1], indexing="ij")
+    mesh = ax.pcolormesh(grid_x, grid_y, difference, cmap="magma", shading="auto")
+    figure.colorbar(mesh, ax=ax, label="|difference|")
+    ax.set_xlabel(names[0])
+    ax.set_ylabel(names[1])
+    ax.set_title(title, fontsize=9)
     figure.tight_layout()
     return save_figure(figure, path)

@@ -239,7 +239,7 @@ MALFORMED: list[tuple[str, str, str, list[str]]] = [
         "Engine: x\nInputVariable: a\n  range: 0 1\n  term: lo Triangle 0 0.5\n",
         ["line 4", "Triangle expects 3 parameters"],
     ),
-    ("extension", "x.json", "{}", ["cannot tell the format from the extension '.json'"]),
+    ("extension", "x.yaml", "{}", ["cannot tell the format from the extension '.yaml'"]),
 ]
 
 
