@@ -1,0 +1,360 @@
+"""A plant-agnostic fuzzy sliding-mode controller (FSMC), after the HDFSMC paper (eqs. 14-18).
+
+Per sample, with tracking error ``e``::
+
+    I  <- I + Ts e                       (integral, rectangle rule)
+    s   = kp e + ki I                    (PI sliding surface, eqs. 14-15)
+    ds  = (s - s_prev) / Ts              (Remark 2), or that difference low-pass filtered
+    s̄   = clip(gs s, universe),  ds̄ = clip(gds ds, universe)
+    ū   = F(s̄, ds̄)                       (a fuzzy system or a lookup table)
+    u   = clip(gu ū, ±saturation)
+
+One controller object steps one instance (scalars) or ``N`` independent instances
+at once (arrays of shape ``(N,)``), with no Python loop over instances.
+:class:`DecentralizedFSMC` runs several channels and combines their outputs into
+actuator commands with a mapping (eq. 18); :func:`sign_of_b_tilde`,
+:func:`decoupled` and :func:`literal_eq18` are the mappings discussed in
+``../shared/paper/NOTES.md``.
+"""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+
+from ._typing import ArrayLike, FloatArray
+from .engine import MamdaniSystem
+from .errors import FuzzySlideError, ParameterError, RuleBaseError
+from .lookup import LookupTable, compile_lookup
+
+__all__ = [
+    "DecentralizedFSMC",
+    "FuzzySlidingModeController",
+    "SlidingSurface",
+    "decoupled",
+    "literal_eq18",
+    "sign_of_b_tilde",
+]
+
+Derivative = Literal["difference", "filtered"]
+
+
+class SlidingSurface:
+    """PI sliding surface ``s = kp e + ki ∫e`` and its sampled derivative.
+
+    Parameters
+    ----------
+    kp, ki
+        Gains (eqs. 14-15).
+    derivative
+        ``"difference"``: ``(s_k - s_{k-1}) / Ts`` (Remark 2; 0 at the first sample).
+        ``"filtered"``: that difference through a first-order low-pass with
+        ``time_constant`` (backward Euler), the usual cure for chattering.
+    time_constant
+        Filter time constant (s), for ``"filtered"``.
+    size
+        ``None`` for one surface (scalars), ``N`` for N independent surfaces (arrays).
+    """
+
+    def __init__(
+        self,
+        kp: float,
+        ki: float,
+        *,
+        derivative: Derivative = "difference",
+        time_constant: float = 0.0,
+        size: int | None = None,
+    ) -> None:
+        if derivative not in ("difference", "filtered"):
+            raise ParameterError(f"derivative must be 'difference' or 'filtered', but got {derivative!r}")
+        if derivative == "filtered" and not time_constant > 0:
+            raise ParameterError(f"a filtered derivative needs time_constant > 0, but got {time_constant}")
+        self.kp, self.ki = float(kp), float(ki)
+        self.derivative = derivative
+        self.time_constant = float(time_constant)
+        self.size = size
+        self.reset()
+
+    def _zeros(self) -> FloatArray:
+        return np.zeros(() if self.size is None else (self.size,))
+
+    def reset(self) -> None:
+        """Zero the integral, the previous surface value and the filter state."""
+        self.integral = self._zeros()
+        self.s = self._zeros()
+        self.ds = self._zeros()
+        self._started = False
+
+    def update(self, error: ArrayLike, dt: float) -> tuple[FloatArray, FloatArray]:
+        """Advance one sample; returns ``(s, ds)`` (scalars as 0-d arrays, or shape (N,))."""
+        e = np.asarray(error, dtype=np.float64)
+        self.integral = self.integral + dt * e
+        s = self.kp * e + self.ki * self.integral
+        raw = (s - self.s) / dt if self._started else self._zeros()
+        if self.derivative == "filtered" and self._started:
+            alpha = dt / (self.time_constant + dt)
+            ds = self.ds + alpha * (raw - self.ds)
+        else:
+            ds = raw
+        self.s, self.ds, self._started = s, ds, True
+        return s, ds
+
+
+class FuzzySlidingModeController:
+    """Fuzzy sliding-mode controller for one channel (or N independent instances of it).
+
+    Parameters
+    ----------
+    fuzzy_map
+        A two-input :class:`~fuzzyslide.engine.MamdaniSystem` (inputs: s̄ first, ds̄
+        second) or a :class:`~fuzzyslide.lookup.LookupTable`.
+    kp, ki
+        Surface gains.
+    gs, gds, gu
+        Input scaling of s and ds, output scaling.
+    mode
+        ``"inference"`` (evaluate the system live) or ``"lookup"`` (a table: the given
+        one, or compiled on demand from the system with ``lookup_grid``).
+    saturation
+        Clip the output to ``±saturation`` (None: no clip).
+    derivative, time_constant
+        See :class:`SlidingSurface`.
+    size
+        None for one instance, N for N instances stepped together.
+
+    Attributes
+    ----------
+    s, ds, s_bar, ds_bar, u_bar, u
+        The latest values (for logging).
+    """
+
+    def __init__(
+        self,
+        fuzzy_map: MamdaniSystem | LookupTable,
+        *,
+        kp: float,
+        ki: float,
+        gs: float,
+        gds: float,
+        gu: float,
+        mode: Literal["inference", "lookup"] | None = None,
+        lookup_grid: int | tuple[int, int] | None = None,
+        saturation: float | None = None,
+        derivative: Derivative = "difference",
+        time_constant: float = 0.0,
+        size: int | None = None,
+    ) -> None:
+        if len(fuzzy_map.input_names) != 2:
+            raise ParameterError(f"the fuzzy map needs two inputs (s, ds), but has {len(fuzzy_map.input_names)}")
+        mode = mode or ("lookup" if isinstance(fuzzy_map, LookupTable) else "inference")
+        if mode not in ("inference", "lookup"):
+            raise ParameterError(f"mode must be 'inference' or 'lookup', but got {mode!r}")
+        if mode == "inference" and isinstance(fuzzy_map, LookupTable):
+            raise ParameterError("mode 'inference' needs a rule base, but a lookup table was given")
+        self.system = fuzzy_map if isinstance(fuzzy_map, MamdaniSystem) else None
+        if mode == "lookup" and isinstance(fuzzy_map, MamdaniSystem):
+            self.map: MamdaniSystem | LookupTable = compile_lookup(fuzzy_map, grid=lookup_grid)
+        else:
+            self.map = fuzzy_map
+        self.mode = mode
+        self.s_name, self.ds_name = self.map.input_names
+        self.output = self.map.output_names[0]
+        if isinstance(self.map, LookupTable):
+            self.s_range = (float(self.map.row_breakpoints[0]), float(self.map.row_breakpoints[-1]))
+            self.ds_range = (float(self.map.column_breakpoints[0]), float(self.map.column_breakpoints[-1]))
+        else:
+            (a, b) = self.map.inputs
+            self.s_range, self.ds_range = (a.low, a.high), (b.low, b.high)
+        for name, value in (("gs", gs), ("gds", gds), ("gu", gu)):
+            if not np.isfinite(value):
+                raise ParameterError(f"{name} must be finite, but got {value}")
+        if saturation is not None and not saturation > 0:
+            raise ParameterError(f"saturation must be positive, but got {saturation}")
+        self.gs, self.gds, self.gu = float(gs), float(gds), float(gu)
+        self.saturation = saturation
+        self.surface = SlidingSurface(kp, ki, derivative=derivative, time_constant=time_constant, size=size)
+        self.size = size
+        self.reset()
+
+    def reset(self) -> None:
+        """Reset the surface and the logged values."""
+        self.surface.reset()
+        zero = self.surface._zeros()
+        self.s = self.ds = self.s_bar = self.ds_bar = self.u_bar = self.u = zero
+
+    def fuzzy(self, s_bar: ArrayLike, ds_bar: ArrayLike) -> FloatArray:
+        """The fuzzy map ū(s̄, ds̄), vectorized."""
+        return self.map.evaluate({self.s_name: s_bar, self.ds_name: ds_bar})[self.output]
+
+    def step(self, error: ArrayLike, *, dt: float) -> FloatArray:
+        """One sample: tracking error(s) in, control(s) out (shape of ``error``)."""
+        s, ds = self.surface.update(error, dt)
+        self.s, self.ds = s, ds
+        self.s_bar = np.clip(self.gs * s, *self.s_range)
+        self.ds_bar = np.clip(self.gds * ds, *self.ds_range)
+        self.u_bar = self.fuzzy(self.s_bar, self.ds_bar)
+        u = self.gu * self.u_bar
+        if self.saturation is not None:
+            u = np.clip(u, -self.saturation, self.saturation)
+        self.u = u
+        return u
+
+    @property
+    def signals(self) -> dict[str, FloatArray]:
+        """The latest s, ds, s̄, ds̄, ū, u by name."""
+        return {
+            "s": self.s,
+            "ds": self.ds,
+            "s_bar": self.s_bar,
+            "ds_bar": self.ds_bar,
+            "u_bar": self.u_bar,
+            "u": self.u,
+        }
+
+    @classmethod
+    def from_file(cls, path: str | os.PathLike[str], *, size: int | None = None) -> FuzzySlidingModeController:
+        """Build from a controller TOML file::
+
+            rulebase = "hdfsmc-table1.toml"   # relative to this file; or a lookup .csv/.json
+            mode = "lookup"                   # optional
+            kp = 100.0
+            ki = 2.1
+            gs = 0.001
+            gds = 0.02
+            gu = 20.0
+            saturation = 5.0                  # optional
+            derivative = "filtered"           # optional, with time_constant
+
+        Raises
+        ------
+        RuleBaseError
+            Naming the key that is missing or wrong.
+        """
+        from .files import load
+
+        source = Path(path)
+        try:
+            data = tomllib.loads(source.read_text(encoding="utf-8"))
+        except tomllib.TOMLDecodeError as exc:
+            raise RuleBaseError(str(path), [("", f"not valid TOML: {exc}")]) from None
+        problems = []
+        for key in ("rulebase", "kp", "ki", "gs", "gds", "gu"):
+            if key not in data:
+                problems.append((key, f"missing key '{key}'"))
+        allowed = {
+            "rulebase",
+            "mode",
+            "kp",
+            "ki",
+            "gs",
+            "gds",
+            "gu",
+            "saturation",
+            "derivative",
+            "time_constant",
+            "lookup_grid",
+        }
+        problems += [
+            (k, f"unknown key (expected one of: {', '.join(sorted(allowed))})") for k in data if k not in allowed
+        ]
+        if problems:
+            raise RuleBaseError(str(path), problems)
+        fuzzy_map = load(source.parent / str(data.pop("rulebase")))
+        try:
+            return cls(fuzzy_map, size=size, **data)
+        except (FuzzySlideError, TypeError) as exc:
+            raise RuleBaseError(str(path), [("", str(exc))]) from None
+
+
+Mapping = Callable[[FloatArray, FloatArray], FloatArray]
+"""``mapping(u, s) -> commands``: channel outputs ``g_u ū_i`` and surfaces ``s_i``, both (..., m), to commands."""
+
+
+def sign_of_b_tilde(coupling: ArrayLike) -> Mapping:
+    """Eq. (18) as the proof needs it: command ``i`` is ``|u_i| sgn(b̃_i)`` with ``b̃ = s @ coupling``.
+
+    ``coupling[j, i]`` is the coefficient of ``s_j`` in ``b̃_i`` (for the DDMR:
+    ``b̃_1 = s1 kp1 r (b41 + b51) / 2 + s2 kp2 r (b41 - b51) / L``, see NOTES.md).
+    Then ``b̃_i u_i >= 0``, which appendix B1 of the paper uses.  The default of the
+    DDMR application.
+    """
+    matrix = np.asarray(coupling, dtype=np.float64)
+
+    def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
+        result: FloatArray = np.abs(u) * np.sign(s @ matrix)
+        return result
+
+    return mapping
+
+
+def literal_eq18(coupling: ArrayLike) -> Mapping:
+    """Eq. (18) as printed: ``u_i sgn(b̃_i)``.  **Fails to track**: when one surface is
+    near zero both signs follow the other, so one actuator can never reverse (NOTES.md).
+    Kept so that the failure can be shown."""
+    matrix = np.asarray(coupling, dtype=np.float64)
+
+    def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
+        result: FloatArray = u * np.sign(s @ matrix)
+        return result
+
+    return mapping
+
+
+def decoupled(mixing: ArrayLike) -> Mapping:
+    """Channel outputs mixed linearly into commands: ``commands = u @ mixing.T``.
+
+    For a differential drive with channels (v, ω) and commands (τ_R, τ_L):
+    ``mixing = [[0.5, 0.5], [0.5, -0.5]]``.
+    """
+    matrix = np.asarray(mixing, dtype=np.float64)
+
+    def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
+        result: FloatArray = u @ matrix.T
+        return result
+
+    return mapping
+
+
+@dataclass
+class DecentralizedFSMC:
+    """Several FSMC channels combined into actuator commands by a mapping (eq. 18).
+
+    Parameters
+    ----------
+    channels
+        One controller per channel (all with the same ``size``).
+    mapping
+        ``mapping(u, s) -> commands`` with ``u, s`` of shape (..., m).
+    saturation
+        Clip the commands to ``±saturation`` (None: no clip).
+    """
+
+    channels: Sequence[FuzzySlidingModeController]
+    mapping: Mapping
+    saturation: float | None = None
+
+    def reset(self) -> None:
+        """Reset every channel."""
+        for channel in self.channels:
+            channel.reset()
+
+    def step(self, errors: ArrayLike, *, dt: float) -> FloatArray:
+        """Errors of shape (..., m) in, commands of shape (..., m) out."""
+        e = np.asarray(errors, dtype=np.float64)
+        u = np.stack([c.step(e[..., k], dt=dt) for k, c in enumerate(self.channels)], axis=-1)
+        s = np.stack([c.s for c in self.channels], axis=-1)
+        commands = self.mapping(u, s)
+        if self.saturation is not None:
+            commands = np.clip(commands, -self.saturation, self.saturation)
+        return commands
+
+    @property
+    def signals(self) -> dict[str, Any]:
+        """Each channel's signals, names suffixed with the channel number (1-based)."""
+        return {f"{k}{i + 1}": v for i, c in enumerate(self.channels) for k, v in c.signals.items()}

@@ -1,0 +1,54 @@
+"""Each example's main, headless, with a short horizon."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# Measured on the full run (python examples/dc_motor.py, both modes): the error after 3 s stays
+# below 0.0026 rad/s, the dip after the load step below 0.051, |V| below 19.3 V.  Margins: 2x.
+SETTLED_ERROR = 0.005
+LOAD_DIP = 0.1
+VOLTAGE_BOUND = 24.0
+
+
+def _example(name: str):  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("mode", ["lookup", "inference"])
+def test_dc_motor_example_holds_the_set_point(tmp_path: Path, mode: str) -> None:
+    example = _example("dc_motor")
+    table = example.main(["--mode", mode, "--duration", "4", "-o", str(tmp_path / "m.png")])
+    assert (tmp_path / "m.png").exists() and set(table) == {f"FSMC ({mode})", "PI"}
+    result, _ = example.run(example.fsmc_controller(mode), 4.0)
+    t, speed = result.t, result.x[:, 0]
+    assert np.abs(speed[t >= 3.0] - example.REFERENCE).max() < SETTLED_ERROR
+    assert (example.REFERENCE - speed[(t > 2.0) & (t < 3.0)]).max() < LOAD_DIP
+    assert np.abs(result.u).max() <= VOLTAGE_BOUND
+
+
+def test_readme_fsmc_section_runs(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """The README's "Use the FSMC on your own plant" code runs as written (from the repository root)."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text.split("## Use the FSMC on your own plant", 1)[1]
+    code = section.split("```python\n", 1)[1].split("```", 1)[0]
+    assert len(code.strip().splitlines()) < 30
+    monkeypatch.chdir(ROOT)
+    exec(compile(code, "README.md", "exec"), {})
+    printed = capsys.readouterr().out
+    iae = float(printed.split("'iae': ", 1)[1].split(",", 1)[0])
+    example = _example("dc_motor")
+    _, measured = example.run(example.fsmc_controller("lookup"), 5.0)
+    assert iae == pytest.approx(measured["iae"], rel=1e-9)  # the README and the example are the same loop

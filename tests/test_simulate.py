@@ -1,0 +1,65 @@
+"""The fixed-step simulator: RK4 against closed forms, zero-order hold, errors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fuzzyslide.simulate import SimulationError, metrics, simulate
+
+RK4 = 1e-10
+"""RK4 with h = 1e-3 on dx/dt = -x over 1 s: global error about h^4 / 120."""
+
+
+def test_rk4_and_zero_order_hold_against_closed_forms() -> None:
+    # dx/dt = -x + u with u held at k-th sample value: x(t) solves exactly per sample.
+    def plant(t, x, u, p):  # type: ignore[no-untyped-def]
+        return -x + u
+
+    def controller(t, x):  # type: ignore[no-untyped-def]
+        return np.array([1.0 if t < 0.5 else 0.0]), {"t": t}
+
+    result = simulate(plant, [0.0], controller, duration=1.0, sample_time=0.01, substeps=10)
+    t = result.t
+    expected = np.where(t <= 0.5, 1 - np.exp(-t), (1 - math.exp(-0.5)) * np.exp(-(t - 0.5)))
+    np.testing.assert_allclose(result.x[:, 0], expected, atol=RK4)
+    assert result.u.shape == (100, 1) and result.signals["t"][3] == pytest.approx(0.03)
+
+
+def test_batch_of_plants_and_input_disturbance() -> None:
+    def plant(t, x, u, p):  # type: ignore[no-untyped-def]
+        return -p * x + u
+
+    rates = np.array([[1.0], [2.0], [3.0]])
+    result = simulate(
+        plant,
+        np.zeros((3, 1)),
+        lambda t, x: np.zeros((3, 1)),
+        duration=1.0,
+        sample_time=0.01,
+        params=rates,
+        input_disturbance=lambda t: 1.0,
+    )
+    np.testing.assert_allclose(result.x[-1, :, 0], (1 - np.exp(-rates[:, 0])) / rates[:, 0], atol=RK4)
+
+
+def test_non_finite_state_is_an_error_with_the_time() -> None:
+    def plant(t, x, u, p):  # type: ignore[no-untyped-def]
+        return x * x  # blows up at t = 1 for x0 = 1
+
+    with pytest.raises(SimulationError, match=r"non-finite at t = 1\.0\d*"):
+        simulate(plant, [1.0], lambda t, x: 0.0, duration=2.0, sample_time=0.01, substeps=20)
+    with pytest.raises(ValueError, match="sample_time > 0"):
+        simulate(plant, [1.0], lambda t, x: 0.0, duration=1.0, sample_time=0.0)
+
+
+def test_metrics_of_a_known_response() -> None:
+    t = np.linspace(0, 10, 1001)
+    y = 1 - np.exp(-t)
+    m = metrics(t, y, 1.0, np.ones(1000))
+    assert m["iae"] == pytest.approx(1 - math.exp(-10), abs=0.01)  # ∫ e^-t, rectangle rule with h = 0.01
+    assert m["overshoot"] == 0.0
+    assert m["settling_time"] == pytest.approx(-math.log(0.02), abs=0.011)
+    assert m["control_total_variation"] == 0.0
