@@ -11,7 +11,7 @@ import argparse
 import os
 import sys
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -357,6 +357,46 @@ def _compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _ddmr(args: argparse.Namespace) -> int:
+    from .ddmr.model import RobotParameters
+    from .ddmr.report import format_table, write_outputs
+    from .ddmr.scenarios import SCENARIOS, run_scenario
+
+    names = list(SCENARIOS) if args.scenario == "all" else [args.scenario]
+    mode: Literal["inference", "lookup"] = "inference" if args.mode == "inference" else "lookup"
+    fuzzy_map = None
+    if args.lookup:
+        fuzzy_map, mode = _load_any(args.lookup), "lookup"
+    elif args.rulebase:
+        fuzzy_map = _load(args.rulebase)
+    results = []
+    for k, name in enumerate(names, start=1):
+
+        def progress(done: int, total: int, name: str = name, k: int = k) -> None:
+            bar = "#" * int(30 * done / total)
+            print(f"\r[{k}/{len(names)}] {name:<10} [{bar:<30}] {100 * done / total:3.0f}%", end="", file=sys.stderr)
+
+        results.append(
+            run_scenario(
+                name,
+                fuzzy_map=fuzzy_map,
+                mode=mode,
+                mapping=args.mapping,
+                g2_form=args.g2,
+                npc_law=args.npc,
+                sample_time=args.ts,
+                substeps=args.substeps,
+                duration=args.duration,
+                progress=progress,
+            )
+        )
+        print(file=sys.stderr)
+    print(format_table(results))
+    for path in write_outputs(results, args.out, RobotParameters()):
+        print(f"wrote {path}")
+    return EXIT_OK
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fuzzyslide",
@@ -444,6 +484,31 @@ def _parser() -> argparse.ArgumentParser:
     compare.add_argument("--grid", type=int, default=201, help="evaluation grid per axis (default 201)")
     compare.add_argument("--plot", metavar="PNG", help="heat map of the difference")
     compare.set_defaults(handler=_compare)
+
+    ddmr = command("ddmr", "simulate the paper's HDFSMC of a differential-drive robot (Figs. 6-9)")
+    ddmr.add_argument(
+        "--scenario", default="nominal", choices=("nominal", "uncertain", "saturated", "disturbed", "all")
+    )
+    ddmr.add_argument(
+        "--mode",
+        choices=("inference", "lookup"),
+        help="fuzzy map: live inference on Table 1, or a lookup (default: the paper's Table 2)",
+    )
+    ddmr.add_argument("--lookup", metavar="FILE", help="a compiled lookup file to use as the map")
+    ddmr.add_argument("--rulebase", metavar="FILE", help="a rule base to use as the map")
+    ddmr.add_argument(
+        "--mapping",
+        default="sign",
+        choices=("sign", "decoupled", "literal"),
+        help="eq. (18): |u| sgn(b~) (default), decoupled, or literal (documented as failing)",
+    )
+    ddmr.add_argument("--g2", default="matrix", choices=("matrix", "elementwise"), help="form of ΔG2 in eq. (23)")
+    ddmr.add_argument("--npc", default="printed", choices=("printed", "kanayama"), help="ω law of the NPC")
+    ddmr.add_argument("--ts", type=float, default=1e-3, help="controller sample time (s), default 1 ms")
+    ddmr.add_argument("--substeps", type=int, default=10, help="RK4 steps per sample, default 10")
+    ddmr.add_argument("--duration", type=float, default=20.0, help="horizon (s), default 20")
+    ddmr.add_argument("--out", default="ddmr-out", metavar="DIR", help="folder for metrics.json, CSV and PNG")
+    ddmr.set_defaults(handler=_ddmr)
     return parser
 
 

@@ -1,0 +1,112 @@
+"""The DDMR application: physical sanity of the model, the NPC's Lyapunov function, tracking."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fuzzyslide.cli import main
+from fuzzyslide.ddmr.model import RobotParameters, dynamics
+from fuzzyslide.ddmr.npc import position_errors, velocity_commands
+from fuzzyslide.ddmr.scenarios import run_scenario
+from fuzzyslide.simulate import simulate
+
+FRICTIONLESS = RobotParameters(friction=0.0)
+RK4 = 1e-9
+"""RK4 at 1 ms on these smooth, slow motions over a few seconds."""
+
+
+def _roll(parameters: RobotParameters, wheels: tuple[float, float], torque=(0.0, 0.0), duration=2.0):  # type: ignore[no-untyped-def]
+    x0 = np.array([0.0, 0.0, 0.3, *wheels])
+    return simulate(
+        lambda t, x, u, p: dynamics(t, x, u, p),
+        x0,
+        lambda t, x: np.array(torque),
+        duration=duration,
+        sample_time=1e-3,
+        substeps=1,
+        params=parameters,
+    )
+
+
+def test_equal_wheel_speeds_keep_the_heading() -> None:
+    result = _roll(FRICTIONLESS, (2.0, 2.0))
+    state = result.x
+    np.testing.assert_allclose(state[:, 2], 0.3, atol=RK4)
+    v = FRICTIONLESS.wheel_radius * 2.0
+    np.testing.assert_allclose(state[-1, :2], [v * 2.0 * math.cos(0.3), v * 2.0 * math.sin(0.3)], atol=RK4)
+
+
+def test_opposite_wheel_speeds_turn_on_the_spot() -> None:
+    result = _roll(FRICTIONLESS, (1.5, -1.5))
+    np.testing.assert_allclose(result.x[:, :2], 0.0, atol=RK4)
+    rate = FRICTIONLESS.wheel_radius * 3.0 / FRICTIONLESS.track
+    np.testing.assert_allclose(result.x[-1, 2], 0.3 + rate * 2.0, atol=RK4)
+
+
+def test_friction_alone_dissipates_energy() -> None:
+    p = RobotParameters()
+    result = _roll(p, (3.0, 1.0), duration=5.0)
+    wheels = result.x[:, 3:5]
+    mass = np.array([[p.a, p.b], [p.b, p.a]])  # kinetic energy = Ω^T M Ω / 2 (eqs. 2-3)
+    energy = 0.5 * np.einsum("ki,ij,kj->k", wheels, mass, wheels)
+    assert np.all(np.diff(energy) < 0)
+    # With no torque the wheel speeds decay as exp(-Kf M^-1 t): check one point in closed form.
+    from scipy.linalg import expm
+
+    np.testing.assert_allclose(wheels[-1], expm(-p.friction * np.linalg.inv(mass) * 5.0) @ [3.0, 1.0], atol=1e-8)
+
+
+def test_npc_with_a_perfect_velocity_loop_decreases_the_lyapunov_function() -> None:
+    """Kinematics driven by v_c, ω_c themselves: V1 = (e1² + e2²)/2 + 1 - cos e3 never increases (A1)."""
+
+    def kinematic(t, x, u, p):  # type: ignore[no-untyped-def]
+        theta_r = math.pi / 3 + 0.8 * math.sin(t)
+        errors = position_errors(np.array([x[3], x[4], theta_r]), x[:3])
+        v, w = velocity_commands(errors, 0.8, 0.8 * math.cos(t), (2.0, 10.0))
+        return np.array([v * math.cos(x[2]), v * math.sin(x[2]), w, 0.8 * math.cos(theta_r), 0.8 * math.sin(theta_r)])
+
+    x0 = np.array([-1.0, -2.0, 0.0, 0.5, -2.5])
+    result = simulate(kinematic, x0, lambda t, x: np.zeros(1), duration=15.0, sample_time=1e-2, substeps=4)
+    theta_r = math.pi / 3 + 0.8 * np.sin(result.t)
+    e = position_errors(np.stack([result.x[:, 3], result.x[:, 4], theta_r], axis=1), result.x[:, :3])
+    lyapunov = 0.5 * (e[:, 0] ** 2 + e[:, 1] ** 2) + 1 - np.cos(e[:, 2])
+    assert np.all(np.diff(lyapunov) <= 1e-9)  # RK4 rounding only
+    assert lyapunov[-1] < 0.05 * lyapunov[0]
+
+
+@pytest.mark.parametrize("mode", ["lookup", "inference"])
+def test_nominal_scenario_tracks(mode: str) -> None:
+    # Measured on 8 s runs: RMS position error after 5 s 0.19 m (lookup) and similar for inference;
+    # the issue's bar over 20 s is 0.25 m.  The literal eq. (18) mapping is checked elsewhere.
+    result = run_scenario("nominal", mode=mode, duration=8.0)
+    assert not result.metrics["diverged"]
+    assert result.metrics["rms_position_error"] < 0.25
+    assert result.metrics["max_torque_commanded"] < 25.0
+
+
+def test_ddmr_cli_writes_its_outputs(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import json
+
+    assert main(["ddmr", "--scenario", "disturbed", "--duration", "0.5", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "disturbed" in out and "lookup: paper Table 2" in out
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert {
+        "rms_position_error",
+        "final_position_error",
+        "max_heading_error",
+        "torque_total_variation",
+        "diverged",
+    } <= set(metrics)
+    assert metrics["max_torque_commanded"] <= 5.0 and metrics["max_torque_applied"] <= 8.0
+    assert (tmp_path / "disturbed.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "disturbed.csv").read_text().startswith("t,x,y,theta")
+
+
+def test_literal_eq18_mapping_does_not_track() -> None:
+    """As printed, eq. (18) leaves one wheel unable to brake (NOTES.md): measured RMS 7 m after 5 s of 8."""
+    result = run_scenario("nominal", mapping="literal", duration=8.0)
+    assert result.metrics["diverged"] or result.metrics["rms_position_error"] > 1.0
