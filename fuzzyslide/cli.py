@@ -369,6 +369,8 @@ def _ddmr(args: argparse.Namespace) -> int:
         fuzzy_map, mode = _load_any(args.lookup), "lookup"
     elif args.rulebase:
         fuzzy_map = _load(args.rulebase)
+    if args.monte_carlo:
+        return _monte_carlo(args, fuzzy_map, mode)
     results = []
     for k, name in enumerate(names, start=1):
 
@@ -387,6 +389,7 @@ def _ddmr(args: argparse.Namespace) -> int:
                 sample_time=args.ts,
                 substeps=args.substeps,
                 duration=args.duration,
+                tuning=args.tuning,
                 progress=progress,
             )
         )
@@ -394,6 +397,69 @@ def _ddmr(args: argparse.Namespace) -> int:
     print(format_table(results))
     for path in write_outputs(results, args.out, RobotParameters()):
         print(f"wrote {path}")
+    return EXIT_OK
+
+
+def _monte_carlo(args: argparse.Namespace, fuzzy_map: Any, mode: Literal["inference", "lookup"]) -> int:
+    import json
+    from pathlib import Path
+
+    from ._io import atomic_write_text
+    from .ddmr.scenarios import SCENARIOS, TRACKING_THRESHOLD, monte_carlo
+
+    scenario = args.scenario
+    if scenario not in SCENARIOS:
+        raise ParameterError(f"--monte-carlo runs one scenario, but got {args.scenario!r}")
+
+    def progress(done: int, total: int) -> None:
+        bar = "#" * int(30 * done / total)
+        print(
+            f"\r{args.monte_carlo} robots, {scenario} [{bar:<30}] {100 * done / total:3.0f}%", end="", file=sys.stderr
+        )
+
+    result = monte_carlo(
+        args.monte_carlo,
+        seed=args.seed,
+        scenario=scenario,
+        fuzzy_map=fuzzy_map,
+        mode=mode,
+        mapping=args.mapping,
+        g2_form=args.g2,
+        npc_law=args.npc,
+        sample_time=args.ts,
+        substeps=args.substeps,
+        duration=args.duration,
+        tuning=args.tuning,
+        progress=progress,
+    )
+    print(file=sys.stderr)
+    summary = result.summary()
+    print(
+        f"{summary['robots']} robots ({scenario}, seed {args.seed}): {100 * summary['tracking_fraction']:.1f}% track "
+        f"(final position error < {TRACKING_THRESHOLD} m)"
+    )
+    for key in ("final_position_error_percentiles", "rms_position_error_percentiles"):
+        print(f"  {key[:-12].replace('_', ' ')}: " + ", ".join(f"{p} {v:.4f} m" for p, v in summary[key].items()))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / "monte-carlo.json", json.dumps(summary, indent=2) + "\n")
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from .plotting import save_figure
+
+    figure, ax = plt.subplots(figsize=(7, 4))
+    final = np.asarray(result.metrics["final_position_error"], dtype=float)
+    ax.hist(final[np.isfinite(final)], bins=30)
+    ax.axvline(TRACKING_THRESHOLD, color="k", ls="--", lw=0.8, label="tracking threshold")
+    ax.set_xlabel("final position error (m)")
+    ax.set_ylabel("robots")
+    ax.set_title(f"Monte-Carlo: {summary['robots']} perturbed robots, scenario {scenario}")
+    ax.legend()
+    save_figure(figure, out / "monte-carlo.png")
+    print(f"wrote {out / 'monte-carlo.json'}\nwrote {out / 'monte-carlo.png'}")
     return EXIT_OK
 
 
@@ -508,6 +574,14 @@ def _parser() -> argparse.ArgumentParser:
     ddmr.add_argument("--substeps", type=int, default=10, help="RK4 steps per sample, default 10")
     ddmr.add_argument("--duration", type=float, default=20.0, help="horizon (s), default 20")
     ddmr.add_argument("--out", default="ddmr-out", metavar="DIR", help="folder for metrics.json, CSV and PNG")
+    ddmr.add_argument(
+        "--tuning",
+        default="paper",
+        choices=("paper",),
+        help="gain preset: only the paper's so far (a chattering-free preset is future work)",
+    )
+    ddmr.add_argument("--monte-carlo", type=int, metavar="N", help="simulate N perturbed robots together")
+    ddmr.add_argument("--seed", type=int, default=0, help="random seed of --monte-carlo")
     ddmr.set_defaults(handler=_ddmr)
     return parser
 

@@ -110,3 +110,45 @@ def test_literal_eq18_mapping_does_not_track() -> None:
     """As printed, eq. (18) leaves one wheel unable to brake (NOTES.md): measured RMS 7 m after 5 s of 8."""
     result = run_scenario("nominal", mapping="literal", duration=8.0)
     assert result.metrics["diverged"] or result.metrics["rms_position_error"] > 1.0
+
+
+def test_monte_carlo_batch_equals_individual_runs() -> None:
+    """N robots simulated together give each robot's own run (the vectorized controller is exact)."""
+    from fuzzyslide.ddmr.scenarios import monte_carlo
+
+    mc = monte_carlo(3, seed=5, scenario="uncertain", duration=0.4)
+    for i in range(3):
+        alone = run_scenario(
+            "uncertain",
+            parameters=RobotParameters(**{k: float(v[i]) for k, v in mc.parameters.items()}),
+            initial_poses=mc.initial_poses[i],
+            duration=0.4,
+        )
+        assert float(mc.metrics["final_position_error"][i]) == pytest.approx(
+            alone.metrics["final_position_error"], abs=1e-9
+        )
+    assert 0.0 <= mc.tracking_fraction <= 1.0 and set(mc.summary()) >= {"tracking_fraction", "robots"}
+
+
+def test_monte_carlo_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import json
+
+    args = [
+        "ddmr",
+        "--scenario",
+        "uncertain",
+        "--monte-carlo",
+        "4",
+        "--seed",
+        "2",
+        "--duration",
+        "0.3",
+        "--out",
+        str(tmp_path),
+    ]
+    assert main(args) == 0
+    assert "4 robots (uncertain, seed 2)" in capsys.readouterr().out
+    summary = json.loads((tmp_path / "monte-carlo.json").read_text())
+    assert summary["robots"] == 4 and "p50" in summary["final_position_error_percentiles"]
+    assert (tmp_path / "monte-carlo.png").exists()
+    assert main(["ddmr", "--scenario", "all", "--monte-carlo", "2", "--out", str(tmp_path)]) == 2

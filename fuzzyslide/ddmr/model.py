@@ -18,7 +18,10 @@ __all__ = ["RobotParameters", "dynamics", "measurement_noise"]
 
 @dataclass(frozen=True)
 class RobotParameters:
-    """Table 5 of the paper (SI units)."""
+    """Table 5 of the paper (SI units).
+
+    The fields may also be arrays of shape (N,): N robots, simulated together (Monte-Carlo).
+    """
 
     mass: float = 10.0  # M, kg
     inertia: float = 1.0  # I_cg, kg m²

@@ -24,7 +24,16 @@ from ..simulate import simulate
 from .model import RobotParameters, dynamics, measurement_noise
 from .npc import REFERENCE_START, ROBOT_START, position_errors, reference_velocities, velocity_commands
 
-__all__ = ["PAPER_GAINS", "SCENARIOS", "Scenario", "ScenarioResult", "run_scenario"]
+__all__ = [
+    "PAPER_GAINS",
+    "SCENARIOS",
+    "TUNINGS",
+    "MonteCarloResult",
+    "Scenario",
+    "ScenarioResult",
+    "monte_carlo",
+    "run_scenario",
+]
 
 RULEBASES = Path(__file__).resolve().parents[2] / "rulebases"
 DIVERGENCE_DISTANCE = 5.0
@@ -61,6 +70,12 @@ PAPER_GAINS: dict[str, Any] = {
 }
 """Table 5's control parameters."""
 
+TUNINGS: dict[str, dict[str, Any]] = {"paper": {}}
+"""Channel options that differ from :data:`PAPER_GAINS`, by preset name.  Keys: ``kp``, ``ki``,
+``gs``, ``gds``, ``gu`` (pairs), ``derivative``, ``time_constant``.  A chattering-free preset
+is not registered yet (it must cut the torque's total variation tenfold in all four scenarios
+at no more than 1.2x the RMS position error; see the closing notes for the candidates tried)."""
+
 
 @dataclass
 class ScenarioResult:
@@ -93,10 +108,12 @@ def run_scenario(
     mapping: Literal["sign", "decoupled", "literal"] = "sign",
     g2_form: Literal["matrix", "elementwise"] = "matrix",
     npc_law: Literal["printed", "kanayama"] = "printed",
+    tuning: str = "paper",
     sample_time: float = 1e-3,
     substeps: int = 10,
     duration: float = 20.0,
     parameters: RobotParameters | None = None,
+    initial_poses: FloatArray | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> ScenarioResult:
     """Run one of :data:`SCENARIOS`.
@@ -108,25 +125,38 @@ def run_scenario(
         rule base (``mode="inference"``).
     mapping
         Eq. (18): ``sign`` (|ū| sgn b̃, the default), ``decoupled``, ``literal`` (fails).
+    parameters, initial_poses
+        The true robot(s): parameters may hold arrays of shape (N,) with ``initial_poses``
+        of shape (N, 3), to simulate N robots together (the controller keeps the nominal model).
     """
     scenario = SCENARIOS[name]
-    p = parameters or RobotParameters()
+    nominal = RobotParameters()
+    p = parameters or nominal
     if fuzzy_map is None:
         fuzzy_map = load(RULEBASES / ("paper-table2.csv" if mode == "lookup" else "hdfsmc-table1.toml"))
     description = f"{mode}: {getattr(fuzzy_map, 'name', '') or 'fuzzy map'}"
+    if tuning not in TUNINGS:
+        raise ValueError(f"unknown tuning '{tuning}'; expected one of: {', '.join(TUNINGS)}")
+    overrides = TUNINGS[tuning]
+    gains = {key: overrides.get(key, PAPER_GAINS[key]) for key in ("kp", "ki", "gs", "gds", "gu")}
     channels = [
         FuzzySlidingModeController(
             fuzzy_map,
             mode=mode,
-            kp=PAPER_GAINS["kp"][k],
-            ki=PAPER_GAINS["ki"][k],
-            gs=PAPER_GAINS["gs"][k],
-            gds=PAPER_GAINS["gds"][k],
-            gu=PAPER_GAINS["gu"][k],
+            kp=gains["kp"][k],
+            ki=gains["ki"][k],
+            gs=gains["gs"][k],
+            gds=gains["gds"][k],
+            gu=gains["gu"][k],
+            derivative=overrides.get("derivative", "difference"),
+            time_constant=overrides.get("time_constant", 0.0),
         )
         for k in range(2)
     ]
-    coupling = p.b_tilde_coupling(PAPER_GAINS["kp"])
+    if tuning != "paper":
+        description += f", tuning {tuning}"
+    # The controller knows the nominal robot (b̃ and the measured velocities use it).
+    coupling = nominal.b_tilde_coupling(gains["kp"])
     combine = {
         "sign": sign_of_b_tilde(coupling),
         "literal": literal_eq18(coupling),
@@ -134,28 +164,33 @@ def run_scenario(
     }[mapping]
     dfsmc = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
     disturbance = _disturbance(scenario)
-    commanded: list[tuple[float, float]] = []
+    commanded: list[FloatArray] = []
     applied: list[FloatArray] = []
 
     def plant(t: float, x: FloatArray, u: FloatArray, _: Any) -> FloatArray:
-        robot = dynamics(t, x[:5], u, p, uncertain=scenario.uncertain, g2_form=g2_form)
-        v_r = 0.8
+        robot = dynamics(t, x[..., :5], u, p, uncertain=scenario.uncertain, g2_form=g2_form)
         theta_r = REFERENCE_START[2] + 0.8 * math.sin(t)
-        return np.concatenate([robot, [v_r * math.cos(theta_r), v_r * math.sin(theta_r)]])
+        reference = np.broadcast_to([0.8 * math.cos(theta_r), 0.8 * math.sin(theta_r)], (*x.shape[:-1], 2))
+        return np.concatenate([robot, reference], axis=-1)
 
     def controller(t: float, x: FloatArray) -> tuple[FloatArray, dict[str, float]]:
-        measured = x[:5] + (measurement_noise(t, x[:5]) if scenario.uncertain else 0.0)
-        reference = np.array([x[5], x[6], REFERENCE_START[2] + 0.8 * math.sin(t)])
+        measured = x[..., :5] + (measurement_noise(t, x[..., :5]) if scenario.uncertain else 0.0)
+        theta_r = np.full(x.shape[:-1], REFERENCE_START[2] + 0.8 * math.sin(t))
+        reference = np.stack([x[..., 5], x[..., 6], theta_r], axis=-1)
         v_r, w_r = reference_velocities(t)
-        errors = position_errors(reference, measured[:3])
+        errors = position_errors(reference, measured[..., :3])
         v_c, w_c = velocity_commands(errors, v_r, w_r, PAPER_GAINS["npc"], law=npc_law)
-        v_m, w_m = p.body_velocities(measured[3:5])
-        torque = dfsmc.step(np.array([float(v_c) - float(v_m), float(w_c) - float(w_m)]), dt=sample_time)
-        commanded.append((float(v_c), float(w_c)))
+        v_m, w_m = nominal.body_velocities(measured[..., 3:5])
+        torque = dfsmc.step(np.stack([v_c - v_m, w_c - w_m], axis=-1), dt=sample_time)
+        commanded.append(np.stack([v_c, w_c], axis=-1))
         applied.append(torque + disturbance(t))
         return torque, {}
 
-    x0 = np.array([*ROBOT_START, 0.0, 0.0, REFERENCE_START[0], REFERENCE_START[1]])
+    poses = np.asarray(ROBOT_START if initial_poses is None else initial_poses, dtype=np.float64)
+    x0 = np.concatenate(
+        [poses, np.zeros((*poses.shape[:-1], 2)), np.broadcast_to(REFERENCE_START[:2], (*poses.shape[:-1], 2))],
+        axis=-1,
+    )
     result = simulate(
         plant,
         x0,
@@ -167,12 +202,20 @@ def run_scenario(
         progress=progress,
     )
     t = result.t
-    reference = np.stack([result.x[:, 5], result.x[:, 6], REFERENCE_START[2] + 0.8 * np.sin(t)], axis=1)
+    theta_r = REFERENCE_START[2] + 0.8 * np.sin(t)
+    reference = np.stack(
+        [
+            result.x[..., 5],
+            result.x[..., 6],
+            np.broadcast_to(theta_r.reshape(-1, *([1] * (poses.ndim - 1))), result.x.shape[:-1]),
+        ],
+        axis=-1,
+    )
     out = ScenarioResult(
         name=name,
         map_description=description,
         t=t,
-        state=result.x[:, :5],
+        state=result.x[..., :5],
         reference=reference,
         commanded_velocity=np.array(commanded),
         torque_commanded=result.u,
@@ -183,27 +226,113 @@ def run_scenario(
 
 
 def _metrics(r: ScenarioResult, p: RobotParameters) -> dict[str, Any]:
+    """Metrics on the true state after :data:`METRICS_FROM`; arrays of shape (N,) for N robots."""
     after = r.t >= METRICS_FROM
-    position = np.hypot(r.reference[:, 0] - r.state[:, 0], r.reference[:, 1] - r.state[:, 1])
-    heading = np.angle(np.exp(1j * (r.reference[:, 2] - r.state[:, 2])))
-    v, w = p.body_velocities(r.state[:-1, 3:5])
+    position = np.hypot(r.reference[..., 0] - r.state[..., 0], r.reference[..., 1] - r.state[..., 1])
+    heading = np.angle(np.exp(1j * (r.reference[..., 2] - r.state[..., 2])))
+    v, w = p.body_velocities(r.state[:-1, ..., 3:5])
     after_u = r.t[:-1] >= METRICS_FROM
     duration = float(r.t[-1] - r.t[0])
-    variation = float(np.sum(np.abs(np.diff(r.torque_commanded, axis=0)))) / duration
-    diverged = bool(not np.all(np.isfinite(position)) or position[after].max(initial=0.0) > DIVERGENCE_DISTANCE)
-    return {
-        "map": r.map_description,
-        "rms_position_error": float(np.sqrt(np.mean(position[after] ** 2))) if after.any() else math.nan,
-        "final_position_error": float(position[-1]),
-        "max_heading_error": float(np.abs(heading[after]).max()) if after.any() else math.nan,
-        "rms_v_error": float(np.sqrt(np.mean((r.commanded_velocity[after_u, 0] - v[after_u]) ** 2)))
-        if after_u.any()
-        else math.nan,
-        "rms_w_error": float(np.sqrt(np.mean((r.commanded_velocity[after_u, 1] - w[after_u]) ** 2)))
-        if after_u.any()
-        else math.nan,
-        "max_torque_commanded": float(np.abs(r.torque_commanded).max()),
-        "max_torque_applied": float(np.abs(r.torque_applied).max()),
-        "torque_total_variation": variation,
+
+    def rms(values: FloatArray) -> Any:
+        return np.sqrt(np.mean(values**2, axis=0)) if values.shape[0] else np.nan * np.ones(values.shape[1:])
+
+    late = position[after]
+    diverged = ~np.all(np.isfinite(position), axis=0) | (
+        np.max(late, axis=0, initial=0.0) > DIVERGENCE_DISTANCE if late.shape[0] else False
+    )
+    metrics = {
+        "rms_position_error": rms(late),
+        "final_position_error": position[-1],
+        "max_heading_error": np.max(np.abs(heading[after]), axis=0) if after.any() else np.nan * position[-1],
+        "rms_v_error": rms(r.commanded_velocity[after_u, ..., 0] - v[after_u]),
+        "rms_w_error": rms(r.commanded_velocity[after_u, ..., 1] - w[after_u]),
+        "max_torque_commanded": np.max(np.abs(r.torque_commanded), axis=(0, -1)),
+        "max_torque_applied": np.max(np.abs(r.torque_applied), axis=(0, -1)),
+        "torque_total_variation": np.sum(np.abs(np.diff(r.torque_commanded, axis=0)), axis=(0, -1)) / duration,
         "diverged": diverged,
     }
+    if np.ndim(metrics["final_position_error"]) == 0:
+        metrics = {k: (bool(v) if k == "diverged" else float(v)) for k, v in metrics.items()}
+    return {"map": r.map_description, **metrics}
+
+
+MONTE_CARLO_RANGES: dict[str, float] = {
+    "mass": 0.2,
+    "inertia": 0.2,
+    "wheel_inertia": 0.2,
+    "friction": 0.5,
+    "wheel_radius": 0.05,
+}
+"""Relative half-widths of the uniform perturbations of each parameter (±20% mass, ...)."""
+POSE_RANGES = (0.5, 0.5, 0.5)
+"""Half-widths of the uniform perturbation of the initial pose: x, y (m), θ (rad)."""
+TRACKING_THRESHOLD = 0.25
+"""A robot tracks if its final position error is below this (m)."""
+
+
+@dataclass
+class MonteCarloResult:
+    """Per-robot metrics of a Monte-Carlo study, and what was drawn."""
+
+    scenario: str
+    seed: int
+    parameters: dict[str, FloatArray]
+    initial_poses: FloatArray
+    metrics: dict[str, Any]
+
+    @property
+    def tracking_fraction(self) -> float:
+        """Fraction of robots whose final position error is below :data:`TRACKING_THRESHOLD`."""
+        final = np.asarray(self.metrics["final_position_error"])
+        return float(np.mean(np.isfinite(final) & (final < TRACKING_THRESHOLD)))
+
+    def summary(self) -> dict[str, Any]:
+        """Tracking fraction and percentiles (5, 25, 50, 75, 95) of the final and RMS errors."""
+        out: dict[str, Any] = {
+            "robots": int(self.initial_poses.shape[0]),
+            "seed": self.seed,
+            "tracking_fraction": self.tracking_fraction,
+            "tracking_threshold_m": TRACKING_THRESHOLD,
+        }
+        for key in ("final_position_error", "rms_position_error"):
+            values = np.asarray(self.metrics[key], dtype=float)
+            if np.all(np.isnan(values)):  # a horizon shorter than METRICS_FROM has no RMS
+                out[key + "_percentiles"] = dict.fromkeys(("p5", "p25", "p50", "p75", "p95"), float("nan"))
+                continue
+            out[key + "_percentiles"] = dict(
+                zip(
+                    ("p5", "p25", "p50", "p75", "p95"),
+                    np.nanpercentile(values, [5, 25, 50, 75, 95]).tolist(),
+                    strict=True,
+                )
+            )
+        return out
+
+
+def monte_carlo(
+    robots: int,
+    *,
+    seed: int = 0,
+    scenario: str = "uncertain",
+    **options: Any,
+) -> MonteCarloResult:
+    """Simulate ``robots`` robots with perturbed parameters and initial poses, all together.
+
+    Parameters are drawn uniformly within :data:`MONTE_CARLO_RANGES` of Table 5's values,
+    initial poses within :data:`POSE_RANGES` of the paper's start.  The N controllers step
+    as one vectorized controller (no Python loop over robots).  ``options`` go to
+    :func:`run_scenario`.
+    """
+    if robots < 1:
+        raise ValueError(f"robots must be at least 1, but got {robots}")
+    rng = np.random.default_rng(seed)
+    nominal = RobotParameters()
+    drawn = {
+        name: getattr(nominal, name) * (1 + rng.uniform(-half, half, robots))
+        for name, half in MONTE_CARLO_RANGES.items()
+    }
+    poses = np.array(ROBOT_START) + rng.uniform(-1, 1, (robots, 3)) * np.array(POSE_RANGES)
+    parameters = RobotParameters(**drawn)
+    result = run_scenario(scenario, parameters=parameters, initial_poses=poses, **options)
+    return MonteCarloResult(scenario, seed, drawn, poses, result.metrics)
