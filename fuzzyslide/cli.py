@@ -357,6 +357,31 @@ def _compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _progress_bar(label: str) -> Callable[[int, int], None]:
+    """A progress callback drawing ``label [####   ]  42%`` on stderr."""
+
+    def progress(done: int, total: int) -> None:
+        bar = "#" * int(30 * done / total)
+        print(f"\r{label} [{bar:<30}] {100 * done / total:3.0f}%", end="", file=sys.stderr)
+
+    return progress
+
+
+def _ddmr_options(args: argparse.Namespace, fuzzy_map: Any, mode: Literal["inference", "lookup"]) -> dict[str, Any]:
+    """The keyword options of a DDMR run, from the command line."""
+    return {
+        "fuzzy_map": fuzzy_map,
+        "mode": mode,
+        "mapping": args.mapping,
+        "g2_form": args.g2,
+        "npc_law": args.npc,
+        "sample_time": args.ts,
+        "substeps": args.substeps,
+        "duration": args.duration,
+        "tuning": args.tuning,
+    }
+
+
 def _ddmr(args: argparse.Namespace) -> int:
     from .ddmr.model import RobotParameters
     from .ddmr.report import format_table, write_outputs
@@ -373,26 +398,8 @@ def _ddmr(args: argparse.Namespace) -> int:
         return _monte_carlo(args, fuzzy_map, mode)
     results = []
     for k, name in enumerate(names, start=1):
-
-        def progress(done: int, total: int, name: str = name, k: int = k) -> None:
-            bar = "#" * int(30 * done / total)
-            print(f"\r[{k}/{len(names)}] {name:<10} [{bar:<30}] {100 * done / total:3.0f}%", end="", file=sys.stderr)
-
-        results.append(
-            run_scenario(
-                name,
-                fuzzy_map=fuzzy_map,
-                mode=mode,
-                mapping=args.mapping,
-                g2_form=args.g2,
-                npc_law=args.npc,
-                sample_time=args.ts,
-                substeps=args.substeps,
-                duration=args.duration,
-                tuning=args.tuning,
-                progress=progress,
-            )
-        )
+        label = f"[{k}/{len(names)}] {name:<10}"
+        results.append(run_scenario(name, progress=_progress_bar(label), **_ddmr_options(args, fuzzy_map, mode)))
         print(file=sys.stderr)
     print(format_table(results))
     for path in write_outputs(results, args.out, RobotParameters()):
@@ -411,26 +418,12 @@ def _monte_carlo(args: argparse.Namespace, fuzzy_map: Any, mode: Literal["infere
     if scenario not in SCENARIOS:
         raise ParameterError(f"--monte-carlo runs one scenario, but got {args.scenario!r}")
 
-    def progress(done: int, total: int) -> None:
-        bar = "#" * int(30 * done / total)
-        print(
-            f"\r{args.monte_carlo} robots, {scenario} [{bar:<30}] {100 * done / total:3.0f}%", end="", file=sys.stderr
-        )
-
     result = monte_carlo(
         args.monte_carlo,
         seed=args.seed,
         scenario=scenario,
-        fuzzy_map=fuzzy_map,
-        mode=mode,
-        mapping=args.mapping,
-        g2_form=args.g2,
-        npc_law=args.npc,
-        sample_time=args.ts,
-        substeps=args.substeps,
-        duration=args.duration,
-        tuning=args.tuning,
-        progress=progress,
+        progress=_progress_bar(f"{args.monte_carlo} robots, {scenario}"),
+        **_ddmr_options(args, fuzzy_map, mode),
     )
     print(file=sys.stderr)
     summary = result.summary()
