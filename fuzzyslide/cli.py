@@ -396,6 +396,8 @@ def _ddmr(args: argparse.Namespace) -> int:
         fuzzy_map = _load(args.rulebase)
     if args.monte_carlo:
         return _monte_carlo(args, fuzzy_map, mode)
+    if args.compare:
+        return _compare_controllers(args, names, fuzzy_map, mode)
     results = []
     for k, name in enumerate(names, start=1):
         label = f"[{k}/{len(names)}] {name:<10}"
@@ -404,6 +406,54 @@ def _ddmr(args: argparse.Namespace) -> int:
     print(format_table(results))
     for path in write_outputs(results, args.out, RobotParameters()):
         print(f"wrote {path}")
+    return EXIT_OK
+
+
+def _compare_controllers(
+    args: argparse.Namespace, names: list[str], fuzzy_map: Any, mode: Literal["inference", "lookup"]
+) -> int:
+    """Every controller (HDFSMC, PI velocity loop, boundary-layer SMC) on every chosen scenario."""
+    import json
+    from pathlib import Path
+
+    from ._io import atomic_write_text
+    from .ddmr.report import format_table
+    from .ddmr.scenarios import run_scenario
+
+    controllers: tuple[Literal["hdfsmc", "pi", "smc"], ...] = ("hdfsmc", "pi", "smc")
+    runs = {}
+    total = len(controllers) * len(names)
+    for k, (name, kind) in enumerate(((n, c) for n in names for c in controllers), start=1):
+        label = f"[{k}/{total}] {name:<10} {kind:<6}"
+        runs[name, kind] = run_scenario(
+            name, controller=kind, progress=_progress_bar(label), **_ddmr_options(args, fuzzy_map, mode)
+        )
+        print(file=sys.stderr)
+    print(format_table(list(runs.values())))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    table = {f"{name}/{kind}": r.metrics for (name, kind), r in runs.items()}
+    atomic_write_text(out / "compare.json", json.dumps(table, indent=2) + "\n")
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    from .plotting import save_figure
+
+    for name in names:
+        figure, ax = plt.subplots(figsize=(6, 6))
+        reference = runs[name, controllers[0]].reference
+        ax.plot(reference[:, 0], reference[:, 1], "k--", lw=0.8, label="reference")
+        for kind in controllers:
+            state = runs[name, kind].state
+            ax.plot(state[:, 0], state[:, 1], lw=1.0, label=runs[name, kind].metrics["map"])
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(f"paths, scenario '{name}'")
+        ax.legend(fontsize=8)
+        save_figure(figure, out / f"compare-{name}.png")
+        print(f"wrote {out / f'compare-{name}.png'}")
+    print(f"wrote {out / 'compare.json'}")
     return EXIT_OK
 
 
@@ -574,6 +624,11 @@ def _parser() -> argparse.ArgumentParser:
         help="gain preset: only the paper's so far (a chattering-free preset is future work)",
     )
     ddmr.add_argument("--monte-carlo", type=int, metavar="N", help="simulate N perturbed robots together")
+    ddmr.add_argument(
+        "--compare",
+        action="store_true",
+        help="run HDFSMC, a PI velocity loop and a boundary-layer SMC; one table, paths plotted together",
+    )
     ddmr.add_argument("--seed", type=int, default=0, help="random seed of --monte-carlo")
     ddmr.set_defaults(handler=_ddmr)
     return parser

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -48,6 +48,8 @@ class SimulationResult:
     x: FloatArray
     u: FloatArray
     signals: dict[str, FloatArray]
+    stopped_at: float | None = None
+    """With ``on_nonfinite="stop"``: the time the state became non-finite (the logs end before it)."""
 
 
 def _rk4(f: Plant, t: float, x: FloatArray, u: FloatArray, params: Any, h: float) -> FloatArray:
@@ -70,6 +72,7 @@ def simulate(
     params: Any = None,
     input_disturbance: Callable[[float], ArrayLike] | None = None,
     progress: Callable[[int, int], None] | None = None,
+    on_nonfinite: Literal["raise", "stop", "continue"] = "raise",
 ) -> SimulationResult:
     """Simulate a sampled closed loop.
 
@@ -91,6 +94,12 @@ def simulate(
         time (after the controller, e.g. after its saturation).
     progress
         Called as ``progress(k, K)`` every 1% of the samples.
+    on_nonfinite
+        ``"raise"`` (default): a non-finite state raises :class:`SimulationError`.
+        ``"stop"``: the run ends there and the result says when (``stopped_at``), for studies
+        that count divergence instead of failing on it.  ``"continue"``: for batches of
+        independent plants, whose non-finite rows stay confined to themselves; the caller
+        must check the logged states (they hold the NaN rows).
 
     Raises
     ------
@@ -131,7 +140,11 @@ def simulate(
                 if input_disturbance is not None:
                     applied = u + np.asarray(input_disturbance(tj), dtype=np.float64)
                 x = _rk4(plant, tj, x, applied, params, h)
-        if not np.all(np.isfinite(x)):
+        if on_nonfinite != "continue" and not np.all(np.isfinite(x)):
+            if on_nonfinite == "stop":
+                assert us is not None
+                logs = {name: value[:k] for name, value in logged.items()}
+                return SimulationResult(np.arange(k + 1) * sample_time, xs[: k + 1], us[:k], logs, t + sample_time)
             raise SimulationError(
                 f"the state became non-finite at t = {t + sample_time:.6g} s (sample {k + 1} of {steps}): {x!r}"
             )

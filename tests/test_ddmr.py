@@ -152,3 +152,16 @@ def test_monte_carlo_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-d
     assert summary["robots"] == 4 and "p50" in summary["final_position_error_percentiles"]
     assert (tmp_path / "monte-carlo.png").exists()
     assert main(["ddmr", "--scenario", "all", "--monte-carlo", "2", "--out", str(tmp_path)]) == 2
+
+
+def test_compare_runs_every_controller(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    import json
+
+    assert main(["ddmr", "--scenario", "saturated", "--compare", "--duration", "0.5", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    for label in ("lookup: paper Table 2", "PI velocity loop", "SMC, boundary layer"):
+        assert label in out
+    table = json.loads((tmp_path / "compare.json").read_text())
+    assert set(table) == {"saturated/hdfsmc", "saturated/pi", "saturated/smc"}
+    assert all(m["max_torque_commanded"] <= 5.0 + 1e-12 for m in table.values())  # the scenario's clip
+    assert (tmp_path / "compare-saturated.png").exists()

@@ -52,3 +52,19 @@ def test_readme_fsmc_section_runs(monkeypatch: pytest.MonkeyPatch, capsys: pytes
     example = _example("dc_motor")
     _, measured = example.run(example.fsmc_controller("lookup"), 5.0)
     assert iae == pytest.approx(measured["iae"], rel=1e-9)  # the README and the example are the same loop
+
+
+def test_ddmr_paper_figures_example(tmp_path: Path) -> None:
+    example = _example("ddmr_paper_figures")
+    results = example.main(["--out", str(tmp_path), "--duration", "0.3"])
+    assert [r.name for r in results] == ["nominal", "uncertain", "saturated", "disturbed"]
+    for name in ("nominal", "uncertain", "saturated", "disturbed"):
+        assert (tmp_path / f"{name}.png").read_bytes()[:4] == b"\x89PNG"
+    import json
+
+    assert set(json.loads((tmp_path / "metrics.json").read_text())) == {
+        "nominal",
+        "uncertain",
+        "saturated",
+        "disturbed",
+    }

@@ -63,3 +63,25 @@ def test_metrics_of_a_known_response() -> None:
     assert m["overshoot"] == 0.0
     assert m["settling_time"] == pytest.approx(-math.log(0.02), abs=0.011)
     assert m["control_total_variation"] == 0.0
+
+
+def test_nonfinite_stop_and_continue_modes() -> None:
+    def plant(t, x, u, p):  # type: ignore[no-untyped-def]
+        return x * x * p  # the first row blows up at t = 1, the second never moves
+
+    stopped = simulate(
+        plant, [1.0], lambda t, x: 0.0, duration=2.0, sample_time=0.01, substeps=20, params=1.0, on_nonfinite="stop"
+    )
+    assert stopped.stopped_at == pytest.approx(1.0, abs=0.011)
+    assert np.all(np.isfinite(stopped.x)) and stopped.u.shape[0] == stopped.x.shape[0] - 1
+    both = simulate(
+        plant,
+        np.array([[1.0], [0.0]]),
+        lambda t, x: np.zeros((2, 1)),
+        duration=2.0,
+        sample_time=0.01,
+        substeps=20,
+        params=1.0,
+        on_nonfinite="continue",
+    )
+    assert not np.isfinite(both.x[-1, 0, 0]) and both.x[-1, 1, 0] == 0.0 and both.stopped_at is None

@@ -21,6 +21,7 @@ from ..files import load
 from ..fsmc import DecentralizedFSMC, FuzzySlidingModeController, decoupled, literal_eq18, sign_of_b_tilde
 from ..lookup import LookupTable
 from ..simulate import simulate
+from .baselines import BoundaryLayerSMC, PIVelocityLoop
 from .model import RobotParameters, dynamics, measurement_noise
 from .npc import REFERENCE_START, ROBOT_START, position_errors, reference_velocities, velocity_commands
 
@@ -109,6 +110,7 @@ def run_scenario(
     g2_form: Literal["matrix", "elementwise"] = "matrix",
     npc_law: Literal["printed", "kanayama"] = "printed",
     tuning: str = "paper",
+    controller: Literal["hdfsmc", "pi", "smc"] = "hdfsmc",
     sample_time: float = 1e-3,
     substeps: int = 10,
     duration: float = 20.0,
@@ -162,7 +164,18 @@ def run_scenario(
         "literal": literal_eq18(coupling),
         "decoupled": decoupled([[0.5, 0.5], [0.5, -0.5]]),
     }[mapping]
-    dfsmc = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
+    size = None if initial_poses is None or np.ndim(initial_poses) == 1 else int(np.shape(initial_poses)[0])
+    lower: Any
+    if controller == "hdfsmc":
+        lower = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
+    elif controller == "pi":
+        lower = PIVelocityLoop(saturation=scenario.saturation, size=size)
+        description = "PI velocity loop"
+    elif controller == "smc":
+        lower = BoundaryLayerSMC(saturation=scenario.saturation, size=size)
+        description = "SMC, boundary layer"
+    else:
+        raise ValueError(f"controller must be 'hdfsmc', 'pi' or 'smc', but got {controller!r}")
     disturbance = _disturbance(scenario)
     commanded: list[FloatArray] = []
     applied: list[FloatArray] = []
@@ -173,7 +186,7 @@ def run_scenario(
         reference = np.broadcast_to([0.8 * math.cos(theta_r), 0.8 * math.sin(theta_r)], (*x.shape[:-1], 2))
         return np.concatenate([robot, reference], axis=-1)
 
-    def controller(t: float, x: FloatArray) -> tuple[FloatArray, dict[str, float]]:
+    def control_law(t: float, x: FloatArray) -> tuple[FloatArray, dict[str, float]]:
         measured = x[..., :5] + (measurement_noise(t, x[..., :5]) if scenario.uncertain else 0.0)
         theta_r = np.full(x.shape[:-1], REFERENCE_START[2] + 0.8 * math.sin(t))
         reference = np.stack([x[..., 5], x[..., 6], theta_r], axis=-1)
@@ -181,7 +194,7 @@ def run_scenario(
         errors = position_errors(reference, measured[..., :3])
         v_c, w_c = velocity_commands(errors, v_r, w_r, PAPER_GAINS["npc"], law=npc_law)
         v_m, w_m = nominal.body_velocities(measured[..., 3:5])
-        torque = dfsmc.step(np.stack([v_c - v_m, w_c - w_m], axis=-1), dt=sample_time)
+        torque = lower.step(np.stack([v_c - v_m, w_c - w_m], axis=-1), dt=sample_time)
         commanded.append(np.stack([v_c, w_c], axis=-1))
         applied.append(torque + disturbance(t))
         return torque, {}
@@ -194,13 +207,17 @@ def run_scenario(
     result = simulate(
         plant,
         x0,
-        controller,
+        control_law,
         duration=duration,
         sample_time=sample_time,
         substeps=substeps,
         input_disturbance=disturbance,
         progress=progress,
+        # One robot: a non-finite state ends the run (flagged below). N robots: the diverged ones
+        # carry NaN in their own rows and are flagged by the metrics; the others go on.
+        on_nonfinite="stop" if size is None else "continue",
     )
+    kept = result.u.shape[0]
     t = result.t
     theta_r = REFERENCE_START[2] + 0.8 * np.sin(t)
     reference = np.stack(
@@ -217,11 +234,16 @@ def run_scenario(
         t=t,
         state=result.x[..., :5],
         reference=reference,
-        commanded_velocity=np.array(commanded),
+        commanded_velocity=np.array(commanded[:kept]),
         torque_commanded=result.u,
-        torque_applied=np.array(applied),
+        torque_applied=np.array(applied[:kept]),
     )
     out.metrics = _metrics(out, p)
+    if result.stopped_at is not None:  # the state became non-finite: that is divergence
+        out.metrics["diverged"] = (
+            True if np.ndim(out.metrics["diverged"]) == 0 else np.ones_like(out.metrics["diverged"])
+        )
+        out.metrics["stopped_at"] = result.stopped_at
     return out
 
 
