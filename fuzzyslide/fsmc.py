@@ -81,8 +81,8 @@ class SlidingSurface:
         self.size = size
         self.reset()
 
-    def _zeros(self) -> FloatArray:
-        return np.zeros(() if self.size is None else (self.size,))
+    def _zeros(self) -> Any:
+        return 0.0 if self.size is None else np.zeros(self.size)
 
     def reset(self) -> None:
         """Zero the integral, the previous surface value and the filter state."""
@@ -91,9 +91,11 @@ class SlidingSurface:
         self.ds = self._zeros()
         self._started = False
 
-    def update(self, error: ArrayLike, dt: float) -> tuple[FloatArray, FloatArray]:
-        """Advance one sample; returns ``(s, ds)`` (scalars as 0-d arrays, or shape (N,))."""
-        e = np.asarray(error, dtype=np.float64)
+    def update(self, error: ArrayLike, dt: float) -> tuple[Any, Any]:
+        """Advance one sample; returns ``(s, ds)``: floats for a scalar error, else arrays."""
+        e: Any = np.asarray(error, dtype=np.float64)
+        if e.ndim == 0:
+            e = float(e)
         self.integral = self.integral + dt * e
         s = self.kp * e + self.ki * self.integral
         raw = (s - self.s) / dt if self._started else self._zeros()
@@ -192,10 +194,21 @@ class FuzzySlidingModeController:
         """The fuzzy map ū(s̄, ds̄), vectorized."""
         return self.map.evaluate({self.s_name: s_bar, self.ds_name: ds_bar})[self.output]
 
-    def step(self, error: ArrayLike, *, dt: float) -> FloatArray:
-        """One sample: tracking error(s) in, control(s) out (shape of ``error``)."""
+    def step(self, error: ArrayLike, *, dt: float) -> Any:
+        """One sample: tracking error(s) in, control(s) out (a float, or shape (N,))."""
         s, ds = self.surface.update(error, dt)
         self.s, self.ds = s, ds
+        if type(s) is float:  # plain floats: a scalar step costs microseconds, not tens of them
+            lo, hi = self.s_range
+            self.s_bar = s_bar = min(max(self.gs * s, lo), hi)
+            lo, hi = self.ds_range
+            self.ds_bar = ds_bar = min(max(self.gds * ds, lo), hi)
+            self.u_bar = float(self.map.evaluate({self.s_name: s_bar, self.ds_name: ds_bar})[self.output])
+            u_scalar = self.gu * self.u_bar
+            if self.saturation is not None:
+                u_scalar = min(max(u_scalar, -self.saturation), self.saturation)
+            self.u = u_scalar
+            return u_scalar
         self.s_bar = np.clip(self.gs * s, *self.s_range)
         self.ds_bar = np.clip(self.gds * ds, *self.ds_range)
         self.u_bar = self.fuzzy(self.s_bar, self.ds_bar)
@@ -347,8 +360,12 @@ class DecentralizedFSMC:
     def step(self, errors: ArrayLike, *, dt: float) -> FloatArray:
         """Errors of shape (..., m) in, commands of shape (..., m) out."""
         e = np.asarray(errors, dtype=np.float64)
-        u = np.stack([c.step(e[..., k], dt=dt) for k, c in enumerate(self.channels)], axis=-1)
-        s = np.stack([c.s for c in self.channels], axis=-1)
+        if e.ndim == 1:  # one instance: the channels step in plain floats
+            u = np.array([c.step(value, dt=dt) for value, c in zip(e.tolist(), self.channels, strict=True)])
+            s = np.array([c.s for c in self.channels])
+        else:
+            u = np.stack([c.step(e[..., k], dt=dt) for k, c in enumerate(self.channels)], axis=-1)
+            s = np.stack([c.s for c in self.channels], axis=-1)
         commands = self.mapping(u, s)
         if self.saturation is not None:
             commands = np.clip(commands, -self.saturation, self.saturation)

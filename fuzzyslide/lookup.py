@@ -47,6 +47,24 @@ UNIFORM_TOLERANCE = 1e-12
 Method = Literal["bilinear", "nearest"]
 
 
+def _axis_plan(axis: FloatArray) -> tuple[bool, float]:
+    """Whether the breakpoints are uniform (to :data:`UNIFORM_TOLERANCE`) and 1 / first spacing."""
+    steps = np.diff(axis)
+    return bool(np.all(np.abs(steps - steps[0]) <= UNIFORM_TOLERANCE * steps[0])), 1.0 / float(steps[0])
+
+
+def _locate_scalar(axis: list[float], x: float, uniform: bool, inverse_step: float) -> tuple[int, float]:
+    """:meth:`LookupTable._locate` for one float, operation for operation."""
+    n = len(axis)
+    clamped = min(max(x, axis[0]), axis[-1])
+    if uniform:
+        index = min(int(min(max((x - axis[0]) * inverse_step, 0.0), n - 1)), n - 2)
+    else:
+        index = min(max(bisect.bisect_right(axis, clamped) - 1, 0), n - 2)
+    low = axis[index]
+    return index, (clamped - low) / (axis[index + 1] - low)
+
+
 def sha256_of(path: str | os.PathLike[str]) -> str:
     """SHA-256 of a file's bytes, hex."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
@@ -105,6 +123,8 @@ class LookupTable:
         object.__setattr__(self, "_rows_list", rows.tolist())
         object.__setattr__(self, "_cols_list", cols.tolist())
         object.__setattr__(self, "_values_list", values.tolist())
+        object.__setattr__(self, "_row_plan", _axis_plan(rows))
+        object.__setattr__(self, "_column_plan", _axis_plan(cols))
 
     # --- the system-like interface
 
@@ -173,45 +193,39 @@ class LookupTable:
         raise EvaluationError(f"an input array must have shape (N, 2) or (2,), but got {matrix.shape}")
 
     def _scalar(self, x: float, y: float) -> float:
-        """One point in plain Python (no array overhead): same arithmetic as :meth:`interpolate`."""
+        """One point in plain Python (no array overhead), with the same operations in the same
+        order as :meth:`interpolate`, so that a scalar call and a batch agree bit for bit."""
         if math.isnan(x) or math.isnan(y):
             return math.nan
-        rows, cols, v = self._rows_list, self._cols_list, self._values_list  # type: ignore[attr-defined]
-        x = min(max(x, rows[0]), rows[-1])
-        y = min(max(y, cols[0]), cols[-1])
-        i = min(max(bisect.bisect_right(rows, x) - 1, 0), len(rows) - 2)
-        j = min(max(bisect.bisect_right(cols, y) - 1, 0), len(cols) - 2)
-        t = (x - rows[i]) / (rows[i + 1] - rows[i])
-        u = (y - cols[j]) / (cols[j + 1] - cols[j])
+        v = self._values_list  # type: ignore[attr-defined]
+        i, t = _locate_scalar(self._rows_list, x, *self._row_plan)  # type: ignore[attr-defined]
+        j, u = _locate_scalar(self._cols_list, y, *self._column_plan)  # type: ignore[attr-defined]
         if self.method == "nearest":
             return float(v[i + (t >= 0.5)][j + (u >= 0.5)])
-        return float(
-            (1 - t) * ((1 - u) * v[i][j] + u * v[i][j + 1]) + t * ((1 - u) * v[i + 1][j] + u * v[i + 1][j + 1])
-        )
+        low, high = v[i], v[i + 1]
+        a = low[j] + (low[j + 1] - low[j]) * u
+        b = high[j] + (high[j + 1] - high[j]) * u
+        return float(a + (b - a) * t)
 
     @staticmethod
-    def _locate(axis: FloatArray, x: FloatArray) -> tuple[IntArray, FloatArray]:
+    def _locate(axis: FloatArray, x: FloatArray, uniform: bool, inverse_step: float) -> tuple[IntArray, FloatArray]:
         """Cell index (clamped to the grid) and the fraction of the way through the cell."""
-        steps = np.diff(axis)
-        if np.all(np.abs(steps - steps[0]) <= UNIFORM_TOLERANCE * steps[0]):
-            # Uniform: the index is arithmetic; the fraction is measured from the true breakpoint,
+        clamped = np.clip(x, axis[0], axis[-1])
+        if uniform:
+            # The index is arithmetic; the fraction is measured from the true breakpoint,
             # so it is exactly 0 or 1 at the nodes.
             position = x - axis[0]
-            position *= 1.0 / steps[0]
+            position *= inverse_step
             np.clip(position, 0.0, axis.size - 1, out=position)
             index = position.astype(np.intp)
             np.minimum(index, axis.size - 2, out=index)
-            low = axis[index]
-            fraction = np.clip(x, axis[0], axis[-1])
-            fraction -= low
-            fraction /= axis[index + 1] - low
-            return index, fraction
-        clamped = np.clip(x, axis[0], axis[-1])
-        index = np.searchsorted(axis, clamped, side="right") - 1
-        np.clip(index, 0, axis.size - 2, out=index)
+        else:
+            index = np.searchsorted(axis, clamped, side="right") - 1
+            np.clip(index, 0, axis.size - 2, out=index)
         low = axis[index]
-        fraction = (clamped - low) / (axis[index + 1] - low)
-        return index, fraction
+        clamped -= low
+        clamped /= axis[index + 1] - low
+        return index, clamped
 
     def interpolate(self, rows: ArrayLike, columns: ArrayLike) -> FloatArray:
         """Interpolated values at ``(rows[k], columns[k])``, any broadcastable shapes.
@@ -224,8 +238,8 @@ class LookupTable:
         nan = np.isnan(x) | np.isnan(y)
         if nan.any():
             x, y = np.where(nan, self.row_breakpoints[0], x), np.where(nan, self.column_breakpoints[0], y)
-        i, t = self._locate(self.row_breakpoints, x)
-        j, u = self._locate(self.column_breakpoints, y)
+        i, t = self._locate(self.row_breakpoints, x, *self._row_plan)  # type: ignore[attr-defined]
+        j, u = self._locate(self.column_breakpoints, y, *self._column_plan)  # type: ignore[attr-defined]
         v = self.values
         if self.method == "nearest":
             out = v[i + (t >= 0.5), j + (u >= 0.5)]

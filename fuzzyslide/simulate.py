@@ -21,6 +21,7 @@ from .errors import FuzzySlideError
 __all__ = ["SimulationError", "SimulationResult", "metrics", "simulate"]
 
 Plant = Callable[[float, FloatArray, FloatArray, Any], FloatArray]
+Propagator = Callable[[float, FloatArray, FloatArray, float], FloatArray]
 Controller = Callable[[float, FloatArray], Any]
 
 
@@ -62,7 +63,7 @@ def _rk4(f: Plant, t: float, x: FloatArray, u: FloatArray, params: Any, h: float
 
 
 def simulate(
-    plant: Plant,
+    plant: Plant | None,
     x0: ArrayLike,
     controller: Controller,
     *,
@@ -73,13 +74,14 @@ def simulate(
     input_disturbance: Callable[[float], ArrayLike] | None = None,
     progress: Callable[[int, int], None] | None = None,
     on_nonfinite: Literal["raise", "stop", "continue"] = "raise",
+    propagate: Propagator | None = None,
 ) -> SimulationResult:
     """Simulate a sampled closed loop.
 
     Parameters
     ----------
     plant
-        ``f(t, x, u, params) -> dx``.
+        ``f(t, x, u, params) -> dx``; may be None when ``propagate`` is given.
     x0 : array_like, shape (..., n)
         Initial state (leading axes: independent plants simulated together).
     controller
@@ -100,14 +102,23 @@ def simulate(
         that count divergence instead of failing on it.  ``"continue"``: for batches of
         independent plants, whose non-finite rows stay confined to themselves; the caller
         must check the logged states (they hold the NaN rows).
+    propagate
+        ``propagate(t, x, u, Ts) -> x(t + Ts)`` with ``u`` held: a plant-specific integrator
+        used instead of the built-in RK4 substeps (for example one written for plain floats,
+        which for a single small plant is many times faster than numpy).  ``plant``,
+        ``substeps`` and ``input_disturbance`` are then the propagator's business.
 
     Raises
     ------
     SimulationError
         If the state becomes NaN or infinite, naming the time.
     ValueError
-        For a non-positive duration, sample time or substep count.
+        For a non-positive duration, sample time or substep count, or no way to advance the plant.
     """
+    if propagate is None and plant is None:
+        raise ValueError("simulate needs a plant callback or a propagate function")
+    if propagate is not None and input_disturbance is not None:
+        raise ValueError("with propagate, the propagator applies any input disturbance itself")
     if not (duration > 0 and sample_time > 0 and substeps >= 1):
         raise ValueError(
             f"expected duration > 0, sample_time > 0, substeps >= 1, but got {duration}, {sample_time}, {substeps}"
@@ -134,12 +145,16 @@ def simulate(
                 logged[name] = np.empty((steps, *value.shape))
             logged[name][k] = value
         with np.errstate(over="ignore", invalid="ignore"):  # checked just below, with the time
-            for j in range(substeps):
-                tj = t + j * h
-                applied = u
-                if input_disturbance is not None:
-                    applied = u + np.asarray(input_disturbance(tj), dtype=np.float64)
-                x = _rk4(plant, tj, x, applied, params, h)
+            if propagate is not None:
+                x = np.asarray(propagate(t, x, u, sample_time), dtype=np.float64)
+            else:
+                assert plant is not None  # checked on entry
+                for j in range(substeps):
+                    tj = t + j * h
+                    applied = u
+                    if input_disturbance is not None:
+                        applied = u + np.asarray(input_disturbance(tj), dtype=np.float64)
+                    x = _rk4(plant, tj, x, applied, params, h)
         if on_nonfinite != "continue" and not np.all(np.isfinite(x)):
             if on_nonfinite == "stop":
                 assert us is not None

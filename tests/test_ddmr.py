@@ -31,6 +31,50 @@ def _roll(parameters: RobotParameters, wheels: tuple[float, float], torque=(0.0,
     )
 
 
+PROPAGATOR = 1e-12
+"""The plant's own propagator against generic RK4 on :func:`dynamics`: the same arithmetic up to
+the order of additions (rounding, amplified over 200 steps of a stiff-ish wheel model)."""
+
+
+@pytest.mark.parametrize("robots", [None, 3])
+def test_robot_plant_propagator_equals_generic_rk4_on_the_dynamics(robots) -> None:  # type: ignore[no-untyped-def]
+    """The float (one robot) and array (N robots) propagators against simulate's RK4 on the
+    public dynamics, with eq. (23), the ΔG2 option and a torque pulse; the reference position
+    against its quadrature."""
+    from scipy.integrate import quad
+
+    from fuzzyslide.ddmr.model import RobotPlant
+
+    rng = np.random.default_rng(3)
+    shape = () if robots is None else (robots,)
+    p = RobotParameters(mass=10.0 * (1 + 0.1 * rng.uniform(-1, 1, shape))) if robots else RobotParameters()
+    x0 = np.concatenate([rng.normal(size=(*shape, 5)), np.broadcast_to([0.5, -2.5], (*shape, 2))], axis=-1)
+    torques = rng.uniform(-3, 3, (20, *shape, 2))
+
+    def pulse(t: float) -> float:
+        return 2.0 if 0.005 <= t < 0.012 else 0.0
+
+    def controller(t, x):  # type: ignore[no-untyped-def]
+        return torques[round(t / 1e-3)]
+
+    for form in ("matrix", "elementwise"):
+        plant = RobotPlant(p, uncertain=True, g2_form=form, disturbance=pulse, substeps=10)  # type: ignore[arg-type]
+        fast = simulate(None, x0, controller, duration=0.02, sample_time=1e-3, propagate=plant.propagate)
+
+        def generic(t, x, u, _, form=form):  # type: ignore[no-untyped-def]
+            theta_r = math.pi / 3 + 0.8 * math.sin(t)
+            ref = np.broadcast_to([0.8 * math.cos(theta_r), 0.8 * math.sin(theta_r)], (*x.shape[:-1], 2))
+            return np.concatenate([dynamics(t, x[..., :5], u, p, uncertain=True, g2_form=form), ref], axis=-1)
+
+        slow = simulate(
+            generic, x0, controller, duration=0.02, sample_time=1e-3, substeps=10,
+            input_disturbance=lambda t: np.array([pulse(t), pulse(t)]),
+        )  # fmt: skip
+        np.testing.assert_allclose(fast.x, slow.x, rtol=PROPAGATOR, atol=PROPAGATOR)
+    x_r = 0.5 + quad(lambda t: 0.8 * math.cos(math.pi / 3 + 0.8 * math.sin(t)), 0.0, 0.02)[0]
+    np.testing.assert_allclose(fast.x[-1, ..., 5], x_r, atol=PROPAGATOR)
+
+
 def test_equal_wheel_speeds_keep_the_heading() -> None:
     result = _roll(FRICTIONLESS, (2.0, 2.0))
     state = result.x

@@ -45,6 +45,28 @@ def test_batch_of_plants_and_input_disturbance() -> None:
     np.testing.assert_allclose(result.x[-1, :, 0], (1 - np.exp(-rates[:, 0])) / rates[:, 0], atol=RK4)
 
 
+def test_propagate_hook_replaces_the_integrator() -> None:
+    """An exact zero-order-hold propagator (dx/dt = -x + u) gives the closed form to rounding."""
+    calls = []
+
+    def exact(t, x, u, ts):  # type: ignore[no-untyped-def]
+        calls.append(t)
+        return math.exp(-ts) * x + (1 - math.exp(-ts)) * u
+
+    result = simulate(
+        None, [0.0], lambda t, x: np.array([1.0 if t < 0.5 else 0.0]), duration=1.0, sample_time=0.01, propagate=exact
+    )
+    t = result.t
+    expected = np.where(t <= 0.5, 1 - np.exp(-t), (1 - math.exp(-0.5)) * np.exp(-(t - 0.5)))
+    np.testing.assert_allclose(result.x[:, 0], expected, atol=1e-14)
+    assert len(calls) == 100 and calls[1] == pytest.approx(0.01)
+    with pytest.raises(ValueError, match="needs a plant callback or a propagate"):
+        simulate(None, [0.0], lambda t, x: 0.0, duration=1.0, sample_time=0.01)
+    with pytest.raises(ValueError, match="applies any input disturbance itself"):
+        simulate(None, [0.0], lambda t, x: 0.0, duration=1.0, sample_time=0.01, propagate=exact,
+                 input_disturbance=lambda t: 1.0)  # fmt: skip
+
+
 def test_non_finite_state_is_an_error_with_the_time() -> None:
     def plant(t, x, u, p):  # type: ignore[no-untyped-def]
         return x * x  # blows up at t = 1 for x0 = 1

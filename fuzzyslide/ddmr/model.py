@@ -6,14 +6,17 @@ work on any leading batch axes (``X`` of shape (..., 5)).
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal, NamedTuple
 
 import numpy as np
 
 from .._typing import FloatArray
+from .npc import REFERENCE_SPEED, REFERENCE_START
 
-__all__ = ["RobotParameters", "dynamics", "measurement_noise"]
+__all__ = ["RobotParameters", "RobotPlant", "dynamics", "measurement_noise", "time_terms"]
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,103 @@ class RobotParameters:
         return self.wheel_radius * (right + left) / 2, self.wheel_radius * (right - left) / self.track
 
 
+TimeTerms = tuple[float, ...]
+"""The factors of eq. (23) and of the reference robot that depend on time alone (see :func:`time_terms`)."""
+
+
+def time_terms(t: float, *, uncertain: bool = True) -> TimeTerms:
+    """The factors that depend on time alone, computed once per time point and shared by every
+    robot and RK4 stage at that time.
+
+    Returns ``(v_r cos θ_r, v_r sin θ_r)``, followed with ``uncertain`` by, in the notation of
+    eq. (23): ``50 t, 5 t, 0.02 cos 10t, 1 + 0.5 sin 100t, 0.04 sin 2t, 0.04 sin 0.1t,
+    0.02 sin t, 1 - 0.4 cos 80t, 1 + 0.02 sin 100t``.
+    """
+    theta_r = REFERENCE_START[2] + 0.8 * math.sin(t)  # θ_r(t) = π/3 + 0.8 sin t
+    reference = (REFERENCE_SPEED * math.cos(theta_r), REFERENCE_SPEED * math.sin(theta_r))
+    if not uncertain:
+        return reference
+    sin100 = math.sin(100 * t)
+    return (
+        *reference,
+        50 * t,
+        5 * t,
+        0.02 * math.cos(10 * t),
+        1 + 0.5 * sin100,
+        0.04 * math.sin(2 * t),
+        0.04 * math.sin(0.1 * t),
+        0.02 * math.sin(t),
+        1 - 0.4 * math.cos(80 * t),
+        1 + 0.02 * sin100,
+    )
+
+
+class _Constants(NamedTuple):
+    """The model's coefficients (floats, or arrays of shape (N,) for N robots)."""
+
+    f_own: Any  # -A K_f / det: a wheel's friction on its own acceleration
+    f_other: Any  # B K_f / det: on the other wheel's
+    g00: Any
+    g01: Any
+    g10: Any
+    g11: Any
+    half_r: Any  # r / 2
+    r_over_l: Any  # r / L
+
+
+def _constants(p: RobotParameters) -> _Constants:
+    a, b, kf = p.a, p.b, p.friction
+    det = a * a - b * b
+    return _Constants(
+        -a * kf / det, b * kf / det, a / det, -b / det, -b / det, a / det, p.wheel_radius / 2, p.wheel_radius / p.track
+    )
+
+
+def _rates(
+    tt: TimeTerms,
+    x1: Any,
+    x2: Any,
+    x3: Any,
+    x4: Any,
+    x5: Any,
+    tau_r: Any,
+    tau_l: Any,
+    c: _Constants,
+    uncertain: bool,
+    matrix_g2: bool,
+    sin: Callable[[Any], Any],
+    cos: Callable[[Any], Any],
+) -> tuple[Any, Any, Any, Any, Any]:
+    """The right-hand side, component by component: the same code for floats (``math``) and
+    arrays (``numpy``).  Returns (ẋ, ẏ, θ̇, Ω̇_R, Ω̇_L)."""
+    f_own, f_other, g00, g01, g10, g11, half_r, r_over_l = c
+    f1 = f_own * x4 + f_other * x5
+    f2 = f_other * x4 + f_own * x5
+    v = half_r * (x4 + x5)
+    w = r_over_l * (x4 - x5)
+    if not uncertain:
+        return v * cos(x3), v * sin(x3), w, f1 + g00 * tau_r + g01 * tau_l, f2 + g10 * tau_r + g11 * tau_l
+    _, _, t50, t5, a10, b100, a2, a01, a1, b80, c100 = tt
+    f1 = f1 * (a10 * sin(4 * x1) - 0.06 * sin(20 * x2) + b100)
+    f2 = f2 * (1 - a2 * x2 + 0.3 * sin(t50 * x4))
+    d1 = a10 - 0.06 * sin(20 * x3) + b100
+    d2 = 1 - a01 * x4 + 0.3 * cos(t50 * x5)
+    if matrix_g2:  # Ḡ2 (I + diag(d1, d2)): each wheel's torque column scaled
+        acc_r = g00 * d1 * tau_r + g01 * d2 * tau_l
+        acc_l = g10 * d1 * tau_r + g11 * d2 * tau_l
+    else:  # element by element: only the diagonal entries perturbed
+        acc_r = g00 * d1 * tau_r + g01 * tau_l
+        acc_l = g10 * tau_r + g11 * d2 * tau_l
+    # ΔG1 multiplies Ḡ1 element by element (NOTES.md).
+    return (
+        v * cos(x3) * (a1 * x3 + b80),
+        v * sin(x3) * (1 - 0.2 * cos(t5 * x2)),
+        w * c100,
+        f1 + acc_r,
+        f2 + acc_l,
+    )
+
+
 def dynamics(
     t: float,
     state: FloatArray,
@@ -77,51 +177,181 @@ def dynamics(
 ) -> FloatArray:
     """dX/dt of the robot, optionally with the uncertainties ΔF, ΔG1, ΔG2 of eq. (23).
 
-    ``g2_form``: ΔG2 = Ḡ2 · diag(d1, d2) (``matrix``, the default of NOTES.md) or Ḡ2 ∘ D
-    element by element (``elementwise``).
+    Parameters
+    ----------
+    state : ndarray, shape (..., 5)
+    torque : ndarray, shape (..., 2)
+    g2_form
+        ΔG2 = Ḡ2 · diag(d1, d2) (``matrix``, the default of NOTES.md) or Ḡ2 ∘ D
+        element by element (``elementwise``).
+
+    Returns
+    -------
+    ndarray, shape (..., 5)
     """
-    x1, x2, x3, x4, x5 = (state[..., k] for k in range(5))
-    p = parameters
-    a, b, kf = p.a, p.b, p.friction
-    det = a * a - b * b
-    f1 = (-a * kf * x4 + b * kf * x5) / det
-    f2 = (b * kf * x4 - a * kf * x5) / det
-    g2 = p.g2
-    tau_r, tau_l = torque[..., 0], torque[..., 1]
-    v, w = p.body_velocities(state[..., 3:5])
-    cos, sin = np.cos(x3), np.sin(x3)
-    if uncertain:
-        f1 = f1 * (1 + 0.02 * np.cos(10 * t) * np.sin(4 * x1) - 0.06 * np.sin(20 * x2) + 0.5 * np.sin(100 * t))
-        f2 = f2 * (1 - 0.04 * x2 * np.sin(2 * t) + 0.3 * np.sin(50 * t * x4))
-        d1 = 0.02 * np.cos(10 * t) - 0.06 * np.sin(20 * x3) + 0.5 * np.sin(100 * t)
-        d2 = -0.04 * x4 * np.sin(0.1 * t) + 0.3 * np.cos(50 * t * x5)
-        if g2_form == "matrix":  # Ḡ2 (I + diag(d1, d2)): each wheel's torque column scaled
-            acc_r = g2[0, 0] * (1 + d1) * tau_r + g2[0, 1] * (1 + d2) * tau_l
-            acc_l = g2[1, 0] * (1 + d1) * tau_r + g2[1, 1] * (1 + d2) * tau_l
-        else:  # element by element: only the diagonal entries perturbed
-            acc_r = g2[0, 0] * (1 + d1) * tau_r + g2[0, 1] * tau_l
-            acc_l = g2[1, 0] * tau_r + g2[1, 1] * (1 + d2) * tau_l
-        # ΔG1 multiplies Ḡ1 element by element (NOTES.md).
-        dx = v * cos * (1 + 0.02 * x3 * np.sin(t) - 0.4 * np.cos(80 * t))
-        dy = v * sin * (1 - 0.2 * np.cos(5 * t * x2))
-        dtheta = w * (1 + 0.02 * np.sin(100 * t))
-    else:
-        acc_r = g2[0, 0] * tau_r + g2[0, 1] * tau_l
-        acc_l = g2[1, 0] * tau_r + g2[1, 1] * tau_l
-        dx, dy, dtheta = v * cos, v * sin, w
-    return np.stack([dx, dy, dtheta, f1 + acc_r, f2 + acc_l], axis=-1)
+    _check_g2_form(g2_form)
+    x = np.asarray(state, dtype=np.float64)
+    u = np.asarray(torque, dtype=np.float64)
+    rates = _rates(
+        time_terms(t, uncertain=uncertain),
+        x[..., 0],
+        x[..., 1],
+        x[..., 2],
+        x[..., 3],
+        x[..., 4],
+        u[..., 0],
+        u[..., 1],
+        _constants(parameters),
+        uncertain,
+        g2_form == "matrix",
+        np.sin,
+        np.cos,
+    )
+    return np.stack(np.broadcast_arrays(*rates), axis=-1)
+
+
+def _check_g2_form(g2_form: str) -> None:
+    if g2_form not in ("matrix", "elementwise"):
+        raise ValueError(f"g2_form must be 'matrix' or 'elementwise', but got {g2_form!r}")
+
+
+class RobotPlant:
+    """The robot and the reference robot's position, advanced over one held sample by RK4.
+
+    The state has seven components ``[x, y, θ, Ω_R, Ω_L, x_r, y_r]`` (shape (7,) for one robot,
+    (N, 7) for N robots with array parameters).  One robot runs in plain Python floats, N robots
+    as arrays of shape (N,) per component; both run the same right-hand side (:func:`dynamics`
+    without the stacking), and the factors that depend on time alone are computed once per RK4
+    stage time.  This is :func:`fuzzyslide.simulate.simulate`'s ``propagate`` hook.
+
+    Parameters
+    ----------
+    parameters
+        The true robot(s).
+    uncertain, g2_form
+        As :func:`dynamics`.
+    disturbance
+        ``d(t)``, added to both wheels' torques at each RK4 step's start time (after any
+        saturation); None for none.
+    substeps
+        RK4 steps per sample.
+    """
+
+    def __init__(
+        self,
+        parameters: RobotParameters,
+        *,
+        uncertain: bool = False,
+        g2_form: Literal["matrix", "elementwise"] = "matrix",
+        disturbance: Callable[[float], float] | None = None,
+        substeps: int = 10,
+    ) -> None:
+        _check_g2_form(g2_form)
+        if substeps < 1:
+            raise ValueError(f"substeps must be at least 1, but got {substeps}")
+        self.parameters = parameters
+        self.uncertain = uncertain
+        self.matrix_g2 = g2_form == "matrix"
+        self.disturbance = disturbance
+        self.substeps = substeps
+        self._constants = _constants(parameters)
+
+    def propagate(self, t: float, state: FloatArray, torque: FloatArray, sample_time: float) -> FloatArray:
+        """The state at ``t + sample_time`` with ``torque`` held; shapes (7,) or (N, 7), (2,) or (N, 2)."""
+        scalar = state.ndim == 1
+        x1: Any
+        tau_r: Any
+        tau_l: Any
+        if scalar:
+            x1, x2, x3, x4, x5, xr, yr = state.tolist()
+            tau_r, tau_l = (float(v) for v in torque)
+            sin: Callable[[Any], Any] = math.sin
+            cos: Callable[[Any], Any] = math.cos
+        else:
+            x1, x2, x3, x4, x5, xr, yr = (state[..., k] for k in range(7))
+            tau_r, tau_l = torque[..., 0], torque[..., 1]
+            sin, cos = np.sin, np.cos
+        try:
+            return self._integrate(t, x1, x2, x3, x4, x5, xr, yr, tau_r, tau_l, sample_time, sin, cos, scalar)
+        except (ValueError, OverflowError):  # math.sin(inf) and the like: the one robot diverged
+            return np.full(7, math.nan)
+
+    def _integrate(
+        self,
+        t: float,
+        x1: Any,
+        x2: Any,
+        x3: Any,
+        x4: Any,
+        x5: Any,
+        xr: Any,
+        yr: Any,
+        tau_r: Any,
+        tau_l: Any,
+        sample_time: float,
+        sin: Callable[[Any], Any],
+        cos: Callable[[Any], Any],
+        scalar: bool,
+    ) -> FloatArray:
+        h = sample_time / self.substeps
+        half, sixth = 0.5 * h, h / 6.0
+        c, uncertain, matrix_g2, disturbance = self._constants, self.uncertain, self.matrix_g2, self.disturbance
+        start = time_terms(t, uncertain=uncertain)
+        for j in range(self.substeps):
+            middle = time_terms(t + j * h + half, uncertain=uncertain)
+            end = time_terms(t + (j + 1) * h, uncertain=uncertain)
+            d = 0.0 if disturbance is None else disturbance(t + j * h)
+            ar, al = tau_r + d, tau_l + d
+            a1, a2, a3, a4, a5 = _rates(start, x1, x2, x3, x4, x5, ar, al, c, uncertain, matrix_g2, sin, cos)
+            b1, b2, b3, b4, b5 = _rates(
+                middle, x1 + half * a1, x2 + half * a2, x3 + half * a3, x4 + half * a4, x5 + half * a5,
+                ar, al, c, uncertain, matrix_g2, sin, cos,
+            )  # fmt: skip
+            c1, c2, c3, c4, c5 = _rates(
+                middle, x1 + half * b1, x2 + half * b2, x3 + half * b3, x4 + half * b4, x5 + half * b5,
+                ar, al, c, uncertain, matrix_g2, sin, cos,
+            )  # fmt: skip
+            d1, d2, d3, d4, d5 = _rates(
+                end, x1 + h * c1, x2 + h * c2, x3 + h * c3, x4 + h * c4, x5 + h * c5,
+                ar, al, c, uncertain, matrix_g2, sin, cos,
+            )  # fmt: skip
+            x1 = x1 + sixth * (a1 + 2.0 * (b1 + c1) + d1)
+            x2 = x2 + sixth * (a2 + 2.0 * (b2 + c2) + d2)
+            x3 = x3 + sixth * (a3 + 2.0 * (b3 + c3) + d3)
+            x4 = x4 + sixth * (a4 + 2.0 * (b4 + c4) + d4)
+            x5 = x5 + sixth * (a5 + 2.0 * (b5 + c5) + d5)
+            # The reference's rates depend on time alone: RK4 reduces to Simpson's rule.
+            xr = xr + sixth * (start[0] + 4.0 * middle[0] + end[0])
+            yr = yr + sixth * (start[1] + 4.0 * middle[1] + end[1])
+            start = end
+        if scalar:
+            return np.array([x1, x2, x3, x4, x5, xr, yr])
+        return np.stack(np.broadcast_arrays(x1, x2, x3, x4, x5, xr, yr), axis=-1)
 
 
 def measurement_noise(t: float, state: FloatArray) -> FloatArray:
-    """ΔX1, ΔX2 of eq. (23): added to the state to give what the controller measures."""
-    x2, x3, x4, x5 = (state[..., k] for k in (1, 2, 3, 4))
-    return np.stack(
-        [
-            0.08 * np.cos(5 * x3) * np.sin(20 * t),
-            0.04 * np.cos(5 * x2) * np.sin(10 * x5),
-            -0.04 * np.cos(5 * x2) * np.sin(80 * t),
-            0.1 * np.cos(10 * t * x5) * np.sin(5 * x4),
-            -0.06 * np.sin(5 * t) * np.cos(10 * x5),
-        ],
-        axis=-1,
+    """ΔX1, ΔX2 of eq. (23): added to the state to give what the controller measures.
+
+    Parameters
+    ----------
+    state : ndarray, shape (..., 5) (or more components; the first five are used)
+
+    Returns
+    -------
+    ndarray, shape (..., 5)
+    """
+    x = np.asarray(state, dtype=np.float64)
+    return np.stack(_noise(t, x[..., 1], x[..., 2], x[..., 3], x[..., 4], np.sin, np.cos), axis=-1)
+
+
+def _noise(
+    t: float, x2: Any, x3: Any, x4: Any, x5: Any, sin: Callable[[Any], Any], cos: Callable[[Any], Any]
+) -> tuple[Any, Any, Any, Any, Any]:
+    """ΔX1, ΔX2 component by component (floats or arrays)."""
+    return (
+        0.08 * cos(5 * x3) * math.sin(20 * t),
+        0.04 * cos(5 * x2) * sin(10 * x5),
+        -0.04 * cos(5 * x2) * math.sin(80 * t),
+        0.1 * cos(10 * t * x5) * sin(5 * x4),
+        -0.06 * math.sin(5 * t) * cos(10 * x5),
     )

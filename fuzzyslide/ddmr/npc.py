@@ -2,31 +2,50 @@
 
 from __future__ import annotations
 
-from typing import Literal
+import math
+from collections.abc import Callable
+from typing import Any, Literal
 
 import numpy as np
 
 from .._typing import FloatArray
 
-__all__ = ["REFERENCE_START", "ROBOT_START", "position_errors", "reference_velocities", "velocity_commands"]
+__all__ = [
+    "REFERENCE_SPEED",
+    "REFERENCE_START",
+    "ROBOT_START",
+    "position_errors",
+    "reference_velocities",
+    "velocity_commands",
+]
 
 REFERENCE_START = (0.5, -2.5, np.pi / 3)
 """Initial pose of the virtual reference robot (x, y, θ)."""
+REFERENCE_SPEED = 0.8
+"""v_r (m/s); the reference's turn rate is ω_r = 0.8 cos t."""
 ROBOT_START = (-1.0, -2.0, 0.0)
 """Initial pose of the robot; its wheels start at rest."""
 
 
 def reference_velocities(t: float) -> tuple[float, float]:
     """v_r = 0.8 m/s and ω_r = 0.8 cos t (so θ_r = π/3 + 0.8 sin t)."""
-    return 0.8, 0.8 * float(np.cos(t))
+    return REFERENCE_SPEED, 0.8 * math.cos(t)
 
 
 def position_errors(reference: FloatArray, pose: FloatArray) -> FloatArray:
     """E_p = T_p(θ) (x_r - x, y_r - y, θ_r - θ) of eq. (10); ``pose`` is the measured one. Shapes (..., 3)."""
-    dx, dy = reference[..., 0] - pose[..., 0], reference[..., 1] - pose[..., 1]
-    dtheta = reference[..., 2] - pose[..., 2]
-    cos, sin = np.cos(pose[..., 2]), np.sin(pose[..., 2])
-    return np.stack([cos * dx + sin * dy, -sin * dx + cos * dy, dtheta], axis=-1)
+    r, q = np.asarray(reference, dtype=np.float64), np.asarray(pose, dtype=np.float64)
+    errors = _errors(r[..., 0], r[..., 1], r[..., 2], q[..., 0], q[..., 1], q[..., 2], np.sin, np.cos)
+    return np.stack(np.broadcast_arrays(*errors), axis=-1)
+
+
+def _errors(
+    x_r: Any, y_r: Any, theta_r: Any, x: Any, y: Any, theta: Any, sin: Callable[[Any], Any], cos: Callable[[Any], Any]
+) -> tuple[Any, Any, Any]:
+    """Eq. (10) component by component (floats with ``math``, arrays with ``numpy``)."""
+    dx, dy = x_r - x, y_r - y
+    c, s = cos(theta), sin(theta)
+    return c * dx + s * dy, -s * dx + c * dy, theta_r - theta
 
 
 def velocity_commands(
@@ -39,13 +58,28 @@ def velocity_commands(
 ) -> tuple[FloatArray, FloatArray]:
     """v_c = v_r cos e3 + γ1 e1 (12); ω_c = ω_r + v_r e2 + γ2 e2² sin e3 (13, ``printed``)
     or ω_r + v_r e2 + γ2 sin e3 (``kanayama``)."""
-    e1, e2, e3 = errors[..., 0], errors[..., 1], errors[..., 2]
+    e = np.asarray(errors, dtype=np.float64)
+    return _commands(e[..., 0], e[..., 1], e[..., 2], v_r, w_r, gains, law, np.sin, np.cos)
+
+
+def _commands(
+    e1: Any,
+    e2: Any,
+    e3: Any,
+    v_r: float,
+    w_r: float,
+    gains: tuple[float, float],
+    law: str,
+    sin: Callable[[Any], Any],
+    cos: Callable[[Any], Any],
+) -> tuple[Any, Any]:
+    """Eqs. (12)-(13) component by component (floats with ``math``, arrays with ``numpy``)."""
     g1, g2 = gains
-    v_c = v_r * np.cos(e3) + g1 * e1
+    v_c = v_r * cos(e3) + g1 * e1
     if law == "printed":
-        w_c = w_r + v_r * e2 + g2 * e2**2 * np.sin(e3)
+        w_c = w_r + v_r * e2 + g2 * e2 * e2 * sin(e3)
     elif law == "kanayama":
-        w_c = w_r + v_r * e2 + g2 * np.sin(e3)
+        w_c = w_r + v_r * e2 + g2 * sin(e3)
     else:
         raise ValueError(f"law must be 'printed' or 'kanayama', but got {law!r}")
     return v_c, w_c

@@ -22,8 +22,8 @@ from ..fsmc import DecentralizedFSMC, FuzzySlidingModeController, decoupled, lit
 from ..lookup import LookupTable
 from ..simulate import simulate
 from .baselines import BoundaryLayerSMC, PIVelocityLoop
-from .model import RobotParameters, dynamics, measurement_noise
-from .npc import REFERENCE_START, ROBOT_START, position_errors, reference_velocities, velocity_commands
+from .model import RobotParameters, RobotPlant, _noise
+from .npc import REFERENCE_START, ROBOT_START, _commands, _errors, reference_velocities
 
 __all__ = [
     "PAPER_GAINS",
@@ -93,10 +93,11 @@ class ScenarioResult:
     metrics: dict[str, Any] = field(default_factory=dict)
 
 
-def _disturbance(scenario: Scenario) -> Callable[[float], FloatArray]:
-    def d(t: float) -> FloatArray:
-        on = scenario.disturbance if (3.0 <= t < 3.5 or 8.0 <= t < 8.5) else 0.0
-        return np.array([on, on])
+def _disturbance(scenario: Scenario) -> Callable[[float], float]:
+    """The torque pulse added to both wheels (N m) at time t."""
+
+    def d(t: float) -> float:
+        return scenario.disturbance if (3.0 <= t < 3.5 or 8.0 <= t < 8.5) else 0.0
 
     return d
 
@@ -140,6 +141,7 @@ def run_scenario(
     if tuning not in TUNINGS:
         raise ValueError(f"unknown tuning '{tuning}'; expected one of: {', '.join(TUNINGS)}")
     overrides = TUNINGS[tuning]
+    size = None if initial_poses is None or np.ndim(initial_poses) == 1 else int(np.shape(initial_poses)[0])
     gains = {key: overrides.get(key, PAPER_GAINS[key]) for key in ("kp", "ki", "gs", "gds", "gu")}
     channels = [
         FuzzySlidingModeController(
@@ -152,6 +154,7 @@ def run_scenario(
             gu=gains["gu"][k],
             derivative=overrides.get("derivative", "difference"),
             time_constant=overrides.get("time_constant", 0.0),
+            size=size,
         )
         for k in range(2)
     ]
@@ -164,7 +167,6 @@ def run_scenario(
         "literal": literal_eq18(coupling),
         "decoupled": decoupled([[0.5, 0.5], [0.5, -0.5]]),
     }[mapping]
-    size = None if initial_poses is None or np.ndim(initial_poses) == 1 else int(np.shape(initial_poses)[0])
     lower: Any
     if controller == "hdfsmc":
         lower = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
@@ -177,27 +179,33 @@ def run_scenario(
     else:
         raise ValueError(f"controller must be 'hdfsmc', 'pi' or 'smc', but got {controller!r}")
     disturbance = _disturbance(scenario)
-    commanded: list[FloatArray] = []
-    applied: list[FloatArray] = []
+    plant = RobotPlant(p, uncertain=scenario.uncertain, g2_form=g2_form, disturbance=disturbance, substeps=substeps)
+    commanded: list[Any] = []
+    applied: list[Any] = []
+    gains_npc = PAPER_GAINS["npc"]
+    half_r, r_over_l = nominal.wheel_radius / 2, nominal.wheel_radius / nominal.track
 
-    def plant(t: float, x: FloatArray, u: FloatArray, _: Any) -> FloatArray:
-        robot = dynamics(t, x[..., :5], u, p, uncertain=scenario.uncertain, g2_form=g2_form)
-        theta_r = REFERENCE_START[2] + 0.8 * math.sin(t)
-        reference = np.broadcast_to([0.8 * math.cos(theta_r), 0.8 * math.sin(theta_r)], (*x.shape[:-1], 2))
-        return np.concatenate([robot, reference], axis=-1)
-
-    def control_law(t: float, x: FloatArray) -> tuple[FloatArray, dict[str, float]]:
-        measured = x[..., :5] + (measurement_noise(t, x[..., :5]) if scenario.uncertain else 0.0)
-        theta_r = np.full(x.shape[:-1], REFERENCE_START[2] + 0.8 * math.sin(t))
-        reference = np.stack([x[..., 5], x[..., 6], theta_r], axis=-1)
+    def control_law(t: float, x: FloatArray) -> FloatArray:
+        # Component by component: plain floats for one robot, arrays of shape (N,) for N.
+        if size is None:
+            x1, x2, x3, x4, x5, x_r, y_r = x.tolist()
+            sin: Callable[[Any], Any] = math.sin
+            cos: Callable[[Any], Any] = math.cos
+        else:
+            x1, x2, x3, x4, x5, x_r, y_r = (x[..., k] for k in range(7))
+            sin, cos = np.sin, np.cos
+        if scenario.uncertain:  # the controller sees the measured state
+            n1, n2, n3, n4, n5 = _noise(t, x2, x3, x4, x5, sin, cos)
+            x1, x2, x3, x4, x5 = x1 + n1, x2 + n2, x3 + n3, x4 + n4, x5 + n5
         v_r, w_r = reference_velocities(t)
-        errors = position_errors(reference, measured[..., :3])
-        v_c, w_c = velocity_commands(errors, v_r, w_r, PAPER_GAINS["npc"], law=npc_law)
-        v_m, w_m = nominal.body_velocities(measured[..., 3:5])
-        torque = lower.step(np.stack([v_c - v_m, w_c - w_m], axis=-1), dt=sample_time)
-        commanded.append(np.stack([v_c, w_c], axis=-1))
+        e1, e2, e3 = _errors(x_r, y_r, REFERENCE_START[2] + 0.8 * math.sin(t), x1, x2, x3, sin, cos)
+        v_c, w_c = _commands(e1, e2, e3, v_r, w_r, gains_npc, npc_law, sin, cos)
+        e_v, e_w = v_c - half_r * (x4 + x5), w_c - r_over_l * (x4 - x5)
+        errors = np.array([e_v, e_w]) if size is None else np.stack([e_v, e_w], axis=-1)
+        torque: FloatArray = lower.step(errors, dt=sample_time)
+        commanded.append((v_c, w_c))
         applied.append(torque + disturbance(t))
-        return torque, {}
+        return torque
 
     poses = np.asarray(ROBOT_START if initial_poses is None else initial_poses, dtype=np.float64)
     x0 = np.concatenate(
@@ -205,14 +213,13 @@ def run_scenario(
         axis=-1,
     )
     result = simulate(
-        plant,
+        None,
         x0,
         control_law,
         duration=duration,
         sample_time=sample_time,
-        substeps=substeps,
-        input_disturbance=disturbance,
         progress=progress,
+        propagate=plant.propagate,
         # One robot: a non-finite state ends the run (flagged below). N robots: the diverged ones
         # carry NaN in their own rows and are flagged by the metrics; the others go on.
         on_nonfinite="stop" if size is None else "continue",
@@ -234,7 +241,7 @@ def run_scenario(
         t=t,
         state=result.x[..., :5],
         reference=reference,
-        commanded_velocity=np.array(commanded[:kept]),
+        commanded_velocity=np.moveaxis(np.array(commanded[:kept], dtype=np.float64), 1, -1),
         torque_commanded=result.u,
         torque_applied=np.array(applied[:kept]),
     )
