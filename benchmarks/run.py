@@ -13,8 +13,10 @@ the table reports medians and the ratio of each peer's figure to fuzzyslide's.
 The process pins itself to one CPU core (Linux) so that migrations between cores do
 not add noise to the microsecond figures; ``--no-pin`` turns that off.
 
-Sections of the lookup, controller-in-the-loop and Monte-Carlo benchmarks arrive with
-the lookup-table and DDMR features; the table says so where they are missing.
+Besides the engines: lookup tables (against scipy and a plain numpy bilinear), the
+controller in the loop (the paper's robot, 20 s, lookup and inference, with each peer's
+figure projected from its scalar latency) and Monte-Carlo throughput (robot-seconds per
+second; this section unpins, because it shares the robots among the cores).
 """
 
 from __future__ import annotations
@@ -195,9 +197,9 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
     if pin and hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     warnings.filterwarnings("ignore")
-    repeats = 1 if dry_run else (3 if quick else 5)
-    grid_n = 5 if dry_run else 101
-    random_n = 20 if dry_run else (20_000 if quick else 100_000)
+    repeats = 1 if dry_run else (2 if quick else 5)
+    grid_n = 5 if dry_run else (51 if quick else 101)
+    random_n = 20 if dry_run else (5_000 if quick else 100_000)
     scalar_calls = 3 if dry_run else (300 if quick else 2000)
     slow_budget = 0.05 if dry_run else (1.0 if quick else 4.0)
 
@@ -243,6 +245,9 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
     print(file=sys.stderr)
 
     report_lookup = _lookup_benchmarks(repeats, 10_000 if dry_run else 1_000_000, scalar_calls, dry_run)
+    scalar_latency = {lib.name: results[lib.name]["scalar"].median for lib in libraries}
+    report_loop = _loop_benchmarks(1 if quick or dry_run else 3, dry_run, scalar_latency)
+    report_monte_carlo = _monte_carlo_benchmark(quick, dry_run, pin)
 
     reference = outputs[libraries[0].name]
     report: dict[str, Any] = {
@@ -259,7 +264,75 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
             "grid_points_checked": len(values),
         }
     report["lookup"] = report_lookup
+    report["controller_in_the_loop"] = report_loop
+    report["monte_carlo"] = report_monte_carlo
     return report
+
+
+LOOP_SCENARIO = "nominal"
+"""The controller-in-the-loop scenario (the paper's Fig. 6), at the notes' timing."""
+
+
+def _loop_benchmarks(repeats: int, dry_run: bool, scalar_latency: dict[str, float]) -> dict[str, Any]:
+    """One 20 s DDMR run in lookup and in inference mode; each peer's run projected.
+
+    The projection replaces fuzzyslide's exact inference calls by the peer's measured scalar
+    latency: ``inference run - calls x our latency + calls x peer latency``.
+    """
+    from fuzzyslide.ddmr.scenarios import run_scenario
+
+    duration = 0.05 if dry_run else 20.0
+    runs: dict[str, list[float]] = {"lookup": [], "inference": []}
+    for r in range(repeats):
+        for mode in runs:
+            print(f"\r  controller in the loop: {mode:<9} [{r + 1}/{repeats}]", end="", file=sys.stderr, flush=True)
+            start = time.perf_counter()
+            run_scenario(LOOP_SCENARIO, mode=mode, duration=duration)  # type: ignore[arg-type]
+            runs[mode].append(time.perf_counter() - start)
+    print(file=sys.stderr)
+    calls = 2 * round(duration / 1e-3)  # two channels, one fuzzy map evaluation each per 1 ms sample
+    inference = statistics.median(runs["inference"])
+    ours = scalar_latency["fuzzyslide (exact)"]
+    rest = max(0.0, inference - calls * ours)
+    return {
+        "scenario": LOOP_SCENARIO,
+        "duration_seconds": duration,
+        "fuzzy_calls": calls,
+        "seconds": {mode: statistics.median(values) for mode, values in runs.items()},
+        "projected_seconds": {
+            name: rest + calls * latency
+            for name, latency in scalar_latency.items()
+            if not name.startswith("fuzzyslide")
+        },
+    }
+
+
+def _monte_carlo_benchmark(quick: bool, dry_run: bool, pinned: bool) -> dict[str, Any]:
+    """Robot-seconds simulated per wall-clock second: N robots at once, shared among the cores."""
+    from fuzzyslide.ddmr.scenarios import monte_carlo
+
+    robots, duration = (4, 0.02) if dry_run else ((1000, 1.0) if quick else (1000, 20.0))
+    affinity = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
+    if pinned and affinity is not None:
+        os.sched_setaffinity(0, range(os.cpu_count() or 1))
+    try:
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        print(f"  Monte-Carlo: {robots} robots x {duration} s on {cores} cores", file=sys.stderr, flush=True)
+        start = time.perf_counter()
+        result = monte_carlo(robots, seed=0, scenario="uncertain", duration=duration)
+        elapsed = time.perf_counter() - start
+    finally:
+        if pinned and affinity is not None:
+            os.sched_setaffinity(0, affinity)
+    return {
+        "scenario": "uncertain",
+        "robots": robots,
+        "duration_seconds": duration,
+        "cores": cores,
+        "seconds": elapsed,
+        "robot_seconds_per_second": robots * duration / elapsed,
+        "tracking_fraction": result.tracking_fraction,
+    }
 
 
 def _lookup_benchmarks(repeats: int, n: int, scalar_calls: int, dry_run: bool) -> dict[str, Any]:
@@ -319,8 +392,9 @@ def _lookup_benchmarks(repeats: int, n: int, scalar_calls: int, dry_run: bool) -
 def _format(report: dict[str, Any]) -> str:
     libs = report["libraries"]
     ours = libs["fuzzyslide (exact)"]
+    n = report["settings"]["grid"]
     lines = [
-        "| library | build (ms) | scalar (µs/call) | 101×101 grid (µs/pt) | random (µs/pt) | max error vs exact |",
+        f"| library | build (ms) | scalar (µs/call) | {n}×{n} grid (µs/pt) | random (µs/pt) | max error vs exact |",
         "|---|---:|---:|---:|---:|---:|",
     ]
     for name, row in libs.items():
@@ -357,9 +431,31 @@ def _format(report: dict[str, Any]) -> str:
         f"- compile {lookup['compile_grid']}×{lookup['compile_grid']} (exact): values "
         f"{lookup['compile_values_seconds']:.2f} s; with the error measurement on the ×8 refined grid "
         f"{lookup['compile_with_error_measurement_seconds']:.2f} s",
+    ]
+    loop = report["controller_in_the_loop"]
+    lines += [
         "",
-        "Not yet measured (they arrive with their features): the controller in the loop (20 s DDMR",
-        "scenario), Monte-Carlo throughput.",
+        f"Controller in the loop: the paper's robot, {loop['scenario']} scenario, {loop['duration_seconds']:g} s "
+        f"(1 ms control, RK4 at 0.1 ms; {loop['fuzzy_calls']:,} fuzzy-map calls):",
+        "",
+        "| fuzzy map | seconds | / fuzzyslide inference |",
+        "|---|---:|---:|",
+    ]
+    inference = loop["seconds"]["inference"]
+    for mode, seconds in loop["seconds"].items():
+        lines.append(f"| fuzzyslide {mode} | {seconds:.2f} | {seconds / inference:.2f}× |")
+    for name, seconds in loop["projected_seconds"].items():
+        lines.append(f"| {name} (projected) | {seconds:,.0f} | {seconds / inference:,.0f}× |")
+    lines += [
+        "",
+        "- projected: the same run with each exact-inference call replaced by the peer's measured scalar latency.",
+    ]
+    mc = report["monte_carlo"]
+    lines += [
+        "",
+        f"Monte-Carlo ({mc['scenario']}): {mc['robots']} robots × {mc['duration_seconds']:g} s in "
+        f"{mc['seconds']:.1f} s on {mc['cores']} cores: {mc['robot_seconds_per_second']:.0f} robot-seconds per second "
+        f"({100 * mc['tracking_fraction']:.0f}% track).",
     ]
     return "\n".join(lines)
 

@@ -607,9 +607,8 @@ def _parser() -> argparse.ArgumentParser:
     ddmr.add_argument("--rulebase", metavar="FILE", help="a rule base to use as the map")
     ddmr.add_argument(
         "--mapping",
-        default="sign",
         choices=("sign", "decoupled", "literal"),
-        help="eq. (18): |u| sgn(b~) (default), decoupled, or literal (documented as failing)",
+        help="eq. (18): |u| sgn(b~), decoupled, or literal (documented as failing); default: the tuning's (sign)",
     )
     ddmr.add_argument("--g2", default="matrix", choices=("matrix", "elementwise"), help="form of ΔG2 in eq. (23)")
     ddmr.add_argument("--npc", default="printed", choices=("printed", "kanayama"), help="ω law of the NPC")
@@ -620,8 +619,8 @@ def _parser() -> argparse.ArgumentParser:
     ddmr.add_argument(
         "--tuning",
         default="paper",
-        choices=("paper",),
-        help="gain preset: only the paper's so far (a chattering-free preset is future work)",
+        choices=("paper", "smooth"),  # = ddmr.scenarios.TUNINGS (a test checks), not imported here
+        help="gain preset: the paper's Table 5 (default), or 'smooth', which removes the chattering",
     )
     ddmr.add_argument("--monte-carlo", type=int, metavar="N", help="simulate N perturbed robots together")
     ddmr.add_argument(

@@ -268,6 +268,7 @@ class MamdaniSystem:
     ) -> None:
         self.name = name
         self.description = description
+        self._definition = tuple(rules)
         self.inputs: tuple[InputVariable, ...] = tuple(inputs)
         self.outputs: tuple[OutputVariable, ...] = tuple(outputs)
         problems: list[str] = []
@@ -850,9 +851,24 @@ class MamdaniSystem:
             no_fire={k: v.reshape(shape) for k, v in no_fire.items()},
         )
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickled by definition and rebuilt (recompiled) on loading, e.g. in another process."""
+        options = {"name": self.name, "description": self.description, **self.settings}
+        return (_rebuild, (self.inputs, self.outputs, self._definition, options))
+
     def __repr__(self) -> str:
         return (
             f"MamdaniSystem(name={self.name!r}, inputs={list(self.input_names)}, "
             f"outputs={list(self.output_names)}, rules={len(self.rules)}, "
             f"integration='{self.integration}')"
         )
+
+
+def _rebuild(
+    inputs: Sequence[InputVariable],
+    outputs: Sequence[OutputVariable],
+    rules: Sequence[Rule | RuleTable | str],
+    options: dict[str, Any],
+) -> MamdaniSystem:
+    """Unpickle a :class:`MamdaniSystem` (see its ``__reduce__``)."""
+    return MamdaniSystem(inputs, outputs, rules, **options)

@@ -58,6 +58,11 @@ class SlidingSurface:
         ``time_constant`` (backward Euler), the usual cure for chattering.
     time_constant
         Filter time constant (s), for ``"filtered"``.
+    error_filter
+        Time constant (s) of a first-order low-pass (backward Euler) on the error before it
+        enters the surface; 0 (default): none.  It keeps sample-rate measurement noise out of
+        ``s`` and hence out of the control, at the price of that much lag.  The filter starts
+        at the first error (no start-up transient).
     size
         ``None`` for one surface (scalars), ``N`` for N independent surfaces (arrays).
     """
@@ -69,8 +74,11 @@ class SlidingSurface:
         *,
         derivative: Derivative = "difference",
         time_constant: float = 0.0,
+        error_filter: float = 0.0,
         size: int | None = None,
     ) -> None:
+        if not error_filter >= 0:
+            raise ParameterError(f"error_filter must be a time constant >= 0 (s), but got {error_filter}")
         if derivative not in ("difference", "filtered"):
             raise ParameterError(f"derivative must be 'difference' or 'filtered', but got {derivative!r}")
         if derivative == "filtered" and not time_constant > 0:
@@ -78,6 +86,7 @@ class SlidingSurface:
         self.kp, self.ki = float(kp), float(ki)
         self.derivative = derivative
         self.time_constant = float(time_constant)
+        self.error_filter = float(error_filter)
         self.size = size
         self.reset()
 
@@ -89,6 +98,7 @@ class SlidingSurface:
         self.integral = self._zeros()
         self.s = self._zeros()
         self.ds = self._zeros()
+        self.filtered_error = self._zeros()
         self._started = False
 
     def update(self, error: ArrayLike, dt: float) -> tuple[Any, Any]:
@@ -96,6 +106,10 @@ class SlidingSurface:
         e: Any = np.asarray(error, dtype=np.float64)
         if e.ndim == 0:
             e = float(e)
+        if self.error_filter > 0:
+            if self._started:
+                e = self.filtered_error + (dt / (self.error_filter + dt)) * (e - self.filtered_error)
+            self.filtered_error = e
         self.integral = self.integral + dt * e
         s = self.kp * e + self.ki * self.integral
         raw = (s - self.s) / dt if self._started else self._zeros()
@@ -125,7 +139,7 @@ class FuzzySlidingModeController:
         one, or compiled on demand from the system with ``lookup_grid``).
     saturation
         Clip the output to ``±saturation`` (None: no clip).
-    derivative, time_constant
+    derivative, time_constant, error_filter
         See :class:`SlidingSurface`.
     size
         None for one instance, N for N instances stepped together.
@@ -150,6 +164,7 @@ class FuzzySlidingModeController:
         saturation: float | None = None,
         derivative: Derivative = "difference",
         time_constant: float = 0.0,
+        error_filter: float = 0.0,
         size: int | None = None,
     ) -> None:
         if len(fuzzy_map.input_names) != 2:
@@ -180,7 +195,9 @@ class FuzzySlidingModeController:
             raise ParameterError(f"saturation must be positive, but got {saturation}")
         self.gs, self.gds, self.gu = float(gs), float(gds), float(gu)
         self.saturation = saturation
-        self.surface = SlidingSurface(kp, ki, derivative=derivative, time_constant=time_constant, size=size)
+        self.surface = SlidingSurface(
+            kp, ki, derivative=derivative, time_constant=time_constant, error_filter=error_filter, size=size
+        )
         self.size = size
         self.reset()
 
@@ -243,6 +260,7 @@ class FuzzySlidingModeController:
             gu = 20.0
             saturation = 5.0                  # optional
             derivative = "filtered"           # optional, with time_constant
+            error_filter = 0.01               # optional (s)
 
         Raises
         ------
@@ -271,6 +289,7 @@ class FuzzySlidingModeController:
             "saturation",
             "derivative",
             "time_constant",
+            "error_filter",
             "lookup_grid",
         }
         problems += [

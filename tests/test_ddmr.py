@@ -121,14 +121,46 @@ def test_npc_with_a_perfect_velocity_loop_decreases_the_lyapunov_function() -> N
     assert lyapunov[-1] < 0.05 * lyapunov[0]
 
 
-@pytest.mark.parametrize("mode", ["lookup", "inference"])
-def test_nominal_scenario_tracks(mode: str) -> None:
-    # Measured on 8 s runs: RMS position error after 5 s 0.19 m (lookup) and similar for inference;
-    # the issue's bar over 20 s is 0.25 m.  The literal eq. (18) mapping is checked elsewhere.
-    result = run_scenario("nominal", mode=mode, duration=8.0)
+TRACKING_BAR = 0.25
+"""The issue's bar (m): RMS position error after 5 s of a 20 s run, default readings."""
+
+
+@pytest.mark.parametrize(
+    ("scenario", "mode"),
+    [("nominal", "lookup"), ("uncertain", "lookup"), ("saturated", "lookup"), ("disturbed", "lookup"),
+     ("nominal", "inference")],
+)  # fmt: skip
+def test_every_scenario_tracks_over_the_full_horizon(scenario: str, mode: str) -> None:
+    # Measured: 0.127, 0.138, 0.172, 0.176 m (lookup), 0.139 m (nominal, inference).
+    result = run_scenario(scenario, mode=mode)  # type: ignore[arg-type]
     assert not result.metrics["diverged"]
-    assert result.metrics["rms_position_error"] < 0.25
-    assert result.metrics["max_torque_commanded"] < 25.0
+    assert result.metrics["rms_position_error"] < TRACKING_BAR
+
+
+SMOOTH_HORIZON = 8.0
+"""The smooth preset's test horizon (s): metrics after 5 s, as in the full 20 s runs."""
+SMOOTH_TV_CUT = 10.0
+SMOOTH_RMS_RATIO = 1.2
+"""Item 5 of the DDMR issue: total variation of torque cut at least 10x, RMS position error after
+5 s at most 1.2x the paper-gain run's.  Measured at 8 s: cuts 41-8600x, RMS ratios 0.66-1.03."""
+
+
+@pytest.mark.parametrize("scenario", ["nominal", "uncertain", "saturated", "disturbed"])
+def test_smooth_tuning_removes_the_chattering_at_the_same_tracking(scenario: str) -> None:
+    paper = run_scenario(scenario, duration=SMOOTH_HORIZON).metrics
+    smooth = run_scenario(scenario, duration=SMOOTH_HORIZON, tuning="smooth").metrics
+    assert not smooth["diverged"] and "tuning smooth" in smooth["map"]
+    assert paper["torque_total_variation"] >= SMOOTH_TV_CUT * smooth["torque_total_variation"]
+    assert smooth["rms_position_error"] <= SMOOTH_RMS_RATIO * paper["rms_position_error"]
+
+
+def test_cli_tuning_choices_are_the_registered_presets() -> None:
+    from fuzzyslide.cli import _parser
+    from fuzzyslide.ddmr.scenarios import TUNINGS
+
+    ddmr = _parser()._subparsers._group_actions[0].choices["ddmr"]  # type: ignore[union-attr]
+    (action,) = [a for a in ddmr._actions if a.dest == "tuning"]
+    assert tuple(action.choices) == tuple(TUNINGS)
 
 
 def test_ddmr_cli_writes_its_outputs(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
@@ -172,6 +204,23 @@ def test_monte_carlo_batch_equals_individual_runs() -> None:
             alone.metrics["final_position_error"], abs=1e-9
         )
     assert 0.0 <= mc.tracking_fraction <= 1.0 and set(mc.summary()) >= {"tracking_fraction", "robots"}
+
+
+def test_monte_carlo_shared_among_processes_gives_the_same_robots() -> None:
+    """Two processes, each simulating its share as one batch, give every robot's one-process result;
+    the inference map crosses the process boundary by pickling (rebuilt from its definition)."""
+    from fuzzyslide.ddmr.scenarios import monte_carlo
+
+    one = monte_carlo(5, seed=2, scenario="disturbed", duration=0.3, workers=1, mode="inference")
+    two = monte_carlo(5, seed=2, scenario="disturbed", duration=0.3, workers=2, mode="inference")
+    assert set(one.metrics) == set(two.metrics)
+    for key, value in one.metrics.items():
+        if key == "map":
+            assert value == two.metrics[key]
+        else:
+            np.testing.assert_array_equal(value, two.metrics[key])
+    with pytest.raises(ValueError, match="workers must be at least 1"):
+        monte_carlo(2, workers=0, duration=0.01)
 
 
 def test_monte_carlo_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]

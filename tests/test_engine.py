@@ -258,3 +258,16 @@ def test_several_outputs_and_several_consequents() -> None:
     out = both.evaluate({"x": xs})
     np.testing.assert_allclose(out["u"], only_u.evaluate({"x": xs})["u"], atol=1e-15)
     np.testing.assert_allclose(out["v"], only_v.evaluate({"x": xs})["v"], atol=1e-15)
+
+
+@given(two_input_systems())
+def test_pickle_round_trip_rebuilds_the_same_system(system: MamdaniSystem) -> None:
+    """Systems cross process boundaries (Monte-Carlo workers) by definition: same settings, same outputs."""
+    import pickle
+
+    copy = pickle.loads(pickle.dumps(system))
+    assert copy.settings == system.settings and copy.name == system.name
+    assert [str(r) for r in copy.rules] == [str(r) for r in system.rules]
+    points = np.random.default_rng(0).uniform(-1.5, 1.5, (50, 2))
+    for name, values in system.evaluate(points).items():
+        np.testing.assert_array_equal(copy.evaluate(points)[name], values)

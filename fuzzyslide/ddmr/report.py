@@ -31,11 +31,12 @@ COLUMNS = [
 
 def format_table(results: list[ScenarioResult]) -> str:
     """A fixed-width table of the metrics, one row per scenario (metrics after t = 5 s)."""
-    header = f"{'scenario':<10} {'map':<28} " + " ".join(f"{label:>12}" for _, label, _ in COLUMNS)
+    width = max([len("map"), *(len(str(r.metrics["map"])) for r in results)])
+    header = f"{'scenario':<10} {'map':<{width}} " + " ".join(f"{label:>12}" for _, label, _ in COLUMNS)
     rows = [header]
     for r in results:
         cells = " ".join(f"{fmt.format(r.metrics[key]):>12}" for key, _, fmt in COLUMNS)
-        rows.append(f"{r.name:<10} {r.metrics['map'][:28]:<28} {cells}")
+        rows.append(f"{r.name:<10} {r.metrics['map']:<{width}} {cells}")
     return "\n".join(rows)
 
 

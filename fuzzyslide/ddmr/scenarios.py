@@ -8,7 +8,10 @@ it), so that the reference and the robot share one integrator.
 from __future__ import annotations
 
 import math
+import multiprocessing
+import os
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -71,11 +74,37 @@ PAPER_GAINS: dict[str, Any] = {
 }
 """Table 5's control parameters."""
 
-TUNINGS: dict[str, dict[str, Any]] = {"paper": {}}
-"""Channel options that differ from :data:`PAPER_GAINS`, by preset name.  Keys: ``kp``, ``ki``,
-``gs``, ``gds``, ``gu`` (pairs), ``derivative``, ``time_constant``.  A chattering-free preset
-is not registered yet (it must cut the torque's total variation tenfold in all four scenarios
-at no more than 1.2x the RMS position error; see the closing notes for the candidates tried)."""
+TUNINGS: dict[str, dict[str, Any]] = {
+    "paper": {},
+    "smooth": {
+        "mapping": "decoupled",
+        "gs": (0.02, 0.02),
+        "gds": (0.0001, 0.0001),
+        "derivative": "filtered",
+        "time_constant": 0.01,
+    },
+}
+"""Options that differ from the paper's controller (Table 5 gains, eq. (18) read as
+``|ū| sgn b̃``, ṡ by the plain difference), by preset name.  Keys: ``kp``, ``ki``, ``gs``,
+``gds``, ``gu`` (pairs, one per channel), ``derivative``, ``time_constant``, ``error_filter``
+and ``mapping``.
+
+``smooth`` removes the chattering; each change is needed (README, "Chattering, measured and
+cured", has the measurements):
+
+- ``mapping="decoupled"``: ``|ū_i| sgn(b̃_i)`` flips a wheel's torque whenever b̃_i crosses
+  zero, which the measurement noise makes it do every few samples: a sign function, so it
+  switches by construction.  Mixing the channels linearly (τ_R, τ_L = (u_v ± u_ω)/2) is
+  continuous.  With the sign mapping kept, no setting of the gains below cut the total
+  variation more than 2x.
+- ``gds`` 0.02 -> 0.0001 and ``derivative="filtered"`` with a 10 ms low-pass: with the paper's
+  gds the ṡ̄ input sits at ±1 (the derivative path's gain per sample is far above 1), so the
+  fuzzy map is driven as a relay.  Here ṡ̄ stays in the map's linear range.  Unfiltered, the
+  same small gds still chatters (the difference quotient of noisy s).
+- ``gs`` 0.001 -> 0.02: gives back the proportional action that the derivative path carried,
+  so that the tracking error stays within the paper run's (the surface gains kp, ki and the
+  output gain gu are the paper's).
+"""
 
 
 @dataclass
@@ -107,7 +136,7 @@ def run_scenario(
     *,
     fuzzy_map: MamdaniSystem | LookupTable | None = None,
     mode: Literal["inference", "lookup"] = "lookup",
-    mapping: Literal["sign", "decoupled", "literal"] = "sign",
+    mapping: Literal["sign", "decoupled", "literal"] | None = None,
     g2_form: Literal["matrix", "elementwise"] = "matrix",
     npc_law: Literal["printed", "kanayama"] = "printed",
     tuning: str = "paper",
@@ -127,7 +156,8 @@ def run_scenario(
         The DFSMC's map; default: the paper's Table 2 (``mode="lookup"``) or the Table 1
         rule base (``mode="inference"``).
     mapping
-        Eq. (18): ``sign`` (|ū| sgn b̃, the default), ``decoupled``, ``literal`` (fails).
+        Eq. (18): ``sign`` (|ū| sgn b̃), ``decoupled``, ``literal`` (fails); None: the
+        tuning's (``sign`` for ``paper``).
     parameters, initial_poses
         The true robot(s): parameters may hold arrays of shape (N,) with ``initial_poses``
         of shape (N, 3), to simulate N robots together (the controller keeps the nominal model).
@@ -154,6 +184,7 @@ def run_scenario(
             gu=gains["gu"][k],
             derivative=overrides.get("derivative", "difference"),
             time_constant=overrides.get("time_constant", 0.0),
+            error_filter=overrides.get("error_filter", 0.0),
             size=size,
         )
         for k in range(2)
@@ -166,7 +197,7 @@ def run_scenario(
         "sign": sign_of_b_tilde(coupling),
         "literal": literal_eq18(coupling),
         "decoupled": decoupled([[0.5, 0.5], [0.5, -0.5]]),
-    }[mapping]
+    }[mapping or overrides.get("mapping", "sign")]
     lower: Any
     if controller == "hdfsmc":
         lower = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
@@ -344,6 +375,7 @@ def monte_carlo(
     *,
     seed: int = 0,
     scenario: str = "uncertain",
+    workers: int | None = None,
     **options: Any,
 ) -> MonteCarloResult:
     """Simulate ``robots`` robots with perturbed parameters and initial poses, all together.
@@ -352,6 +384,14 @@ def monte_carlo(
     initial poses within :data:`POSE_RANGES` of the paper's start.  The N controllers step
     as one vectorized controller (no Python loop over robots).  ``options`` go to
     :func:`run_scenario`.
+
+    Parameters
+    ----------
+    workers
+        Processes to share the robots among: each simulates its share as one batch, this
+        process the first (and reports ``progress`` for it).  None: one per available core
+        (at most :data:`MAX_WORKERS`) when there are at least :data:`ROBOTS_PER_WORKER` robots
+        per process, else 1.  Each robot's result is the same whatever the split.
     """
     if robots < 1:
         raise ValueError(f"robots must be at least 1, but got {robots}")
@@ -362,6 +402,47 @@ def monte_carlo(
         for name, half in MONTE_CARLO_RANGES.items()
     }
     poses = np.array(ROBOT_START) + rng.uniform(-1, 1, (robots, 3)) * np.array(POSE_RANGES)
-    parameters = RobotParameters(**drawn)
-    result = run_scenario(scenario, parameters=parameters, initial_poses=poses, **options)
-    return MonteCarloResult(scenario, seed, drawn, poses, result.metrics)
+    if workers is None:
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+        workers = max(1, min(cores, MAX_WORKERS, robots // ROBOTS_PER_WORKER))
+    if workers < 1:
+        raise ValueError(f"workers must be at least 1, but got {workers}")
+    progress = options.pop("progress", None)
+    shares = [k for k in np.array_split(np.arange(robots), workers) if k.size]
+    jobs = [(scenario, {n: v[k] for n, v in drawn.items()}, poses[k], options) for k in shares]
+    parts: list[dict[str, Any]] = []
+    if len(jobs) == 1:
+        parts.append(_simulate_share(*jobs[0], progress=progress))
+    else:
+        context = multiprocessing.get_context(
+            "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+        )
+        with ProcessPoolExecutor(max_workers=len(jobs) - 1, mp_context=context) as pool:
+            futures = [pool.submit(_simulate_share, *job) for job in jobs[1:]]
+            parts.append(_simulate_share(*jobs[0], progress=progress))
+            parts += [future.result() for future in futures]
+    metrics: dict[str, Any] = {"map": parts[0]["map"]}
+    for key in parts[0]:
+        if key != "map":
+            metrics[key] = np.concatenate([np.atleast_1d(part[key]) for part in parts])
+    return MonteCarloResult(scenario, seed, drawn, poses, metrics)
+
+
+MAX_WORKERS = 8
+"""At most this many processes for one Monte-Carlo study."""
+ROBOTS_PER_WORKER = 250
+"""A process is worth starting (about 0.5 s) for at least this many robots."""
+
+
+def _simulate_share(
+    scenario: str,
+    parameters: dict[str, Any],
+    poses: FloatArray,
+    options: dict[str, Any],
+    progress: Callable[[int, int], None] | None = None,
+) -> dict[str, Any]:
+    """One process's share of a Monte-Carlo study: its robots' metrics."""
+    result = run_scenario(
+        scenario, parameters=RobotParameters(**parameters), initial_poses=poses, progress=progress, **options
+    )
+    return result.metrics
