@@ -51,6 +51,7 @@ from .integration import (
 from .membership import MembershipFunction, Singleton
 from .norms import Operator, lookup
 from .rules import Connective, Expression, Negation, Proposition, Rule, RuleTable
+from .scalar import plan_scalar
 from .variable import InputVariable, OutputVariable
 
 __all__ = ["InferenceResult", "MamdaniSystem"]
@@ -344,6 +345,7 @@ class MamdaniSystem:
         self._plans: dict[str, list[_OutputPlan]] = {}
         self._default_plans = self._plans[str(self.integration)] = self._plan_outputs(self.integration)
         self._cost = max(p.per_point_cost for p in self._default_plans)
+        self._scalar = plan_scalar(self)
 
     # ------------------------------------------------------------------ compilation
 
@@ -796,6 +798,10 @@ class MamdaniSystem:
     def _run(
         self, inputs: Mapping[str, ArrayLike] | ArrayLike, integration: str | None, *, details: bool
     ) -> dict[str, FloatArray] | InferenceResult:
+        if self._scalar is not None and not details and integration is None and type(inputs) is dict:
+            point = [inputs.get(n) for n in self._input_names]
+            if len(inputs) == len(point) and all(type(v) is float for v in point):
+                return {k: np.asarray(v) for k, v in self._scalar.evaluate(point).items()}  # type: ignore[arg-type]
         plans = self._plans_for(integration)
         raw, shape = self._input_matrix(inputs)
         if self._all_clip:

@@ -29,7 +29,7 @@ from typing import Literal
 
 import numpy as np
 
-from ._typing import FloatArray, IntArray
+from ._typing import BoolArray, FloatArray, IntArray
 from .errors import ParameterError
 
 __all__ = [
@@ -178,6 +178,18 @@ class ExactPlan:
     level_ratio: FloatArray
     level_low: FloatArray
     level_high: FloatArray
+    level_clips: BoolArray
+    """Whether the level is the segment's own contribution's (a clip point of that term, not
+    another contribution's plateau that the segment may cross) on a segment wider than two ulps:
+    there the set is at least the level."""
+    level_x1: FloatArray
+    level_y1: FloatArray
+    """The segment's other end (clip points are measured from the end nearer in degree)."""
+    inner_ends: FloatArray
+    """One ulp inside ``low`` and ``high``: where the set's values at the ends are taken."""
+    level_ylo: FloatArray
+    level_yhi: FloatArray
+    """The segment's degrees at its ends, smaller and larger: a level strictly between them clips it."""
     level_contribution: IntArray
     """(L,) a segment reaching the level of a contribution: x = x0 + (h - y0) (x1 - x0) / (y1 - y0),
     clamped to [x0 + ulp, x1 - ulp] (see :func:`integrate_exact`)."""
@@ -242,7 +254,7 @@ def plan_exact(
     all_segments = [(c, s) for c, t in enumerate(contribution_terms) for s in segments_of_term[t]]
     supports = {t: _support(segments_of_term[t]) for t in set(contribution_terms) if segments_of_term[t]}
 
-    level: list[tuple[float, float, float, float, int]] = []
+    level: list[tuple[float, float, float, float, int, bool, float]] = []
     if implication == "minimum":
         for own, seg in all_segments:
             if seg.y1 == seg.y0:
@@ -255,7 +267,7 @@ def plan_exact(
                 s_lo, s_hi = supports[t]
                 if max(seg.x0, s_lo) < min(seg.x1, s_hi):
                     ratio = (seg.x1 - seg.x0) / (seg.y1 - seg.y0)
-                    level.append((seg.x0, seg.y0, ratio, seg.x1, c))
+                    level.append((seg.x0, seg.y0, ratio, seg.x1, c, c == own, seg.y1))
 
     cross: list[tuple[float, float, float, float, float, float, int, int]] = []
     if aggregation == "maximum":
@@ -295,6 +307,14 @@ def plan_exact(
         level_low=np.nextafter(col([v[0] for v in level]), np.inf),
         level_high=np.nextafter(col([v[3] for v in level]), -np.inf),
         level_contribution=np.asarray([v[4] for v in level], dtype=np.intp),
+        # A floor needs the segment's own level and room for the clip point: a segment at most
+        # two ulps wide rises by its whole height within one ulp.
+        level_clips=np.asarray([v[5] for v in level], dtype=bool)
+        & (np.nextafter(col([v[0] for v in level]), np.inf) < np.nextafter(col([v[3] for v in level]), -np.inf)),
+        level_x1=col([v[3] for v in level]),
+        level_y1=col([v[6] for v in level]),
+        level_ylo=col([min(v[1], v[6]) for v in level]),
+        level_yhi=col([max(v[1], v[6]) for v in level]),
         cross_lo=col([v[0] for v in cross]),
         cross_hi=col([v[1] for v in cross]),
         cross_values=(
@@ -311,6 +331,7 @@ def plan_exact(
         gauss_weights=g_weights / 2.0,
         degree=degree,
         jumps=jumps,
+        inner_ends=np.array([np.nextafter(low, np.inf), np.nextafter(high, -np.inf)]),
     )
 
 
@@ -435,9 +456,22 @@ def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFun
         # trapezoid rule would miss up to half of a thin slab; one ulp in, the error is below
         # ulp x level.
         view = breaks[:, n_fixed : n_fixed + n_level]
-        np.subtract(levels.take(plan.level_contribution, axis=1), plan.level_y0, out=view)
-        view *= plan.level_ratio
-        view += plan.level_x0
+        own_levels = levels.take(plan.level_contribution, axis=1)
+        # Measured from the end whose degree is nearer the level: from the far end, x0 + (h - y0) r
+        # cancels (a level of 1e-150 near a foot at 0 would land on 0, not at -1e-150).
+        from_start = own_levels - plan.level_y0
+        from_end = own_levels - plan.level_y1
+        near_end = np.abs(from_end) < np.abs(from_start)
+        np.multiply(np.where(near_end, from_end, from_start), plan.level_ratio, out=view)
+        view += np.where(near_end, plan.level_x1, plan.level_x0)
+        # At a clip point inside its segment the set is at least the level, exactly; the term's
+        # value at the rounded point can fall short by slope x ulp, which for a tiny level is a
+        # large part of it (and would tilt the whole plateau next to it), so it is kept as a floor.
+        # Whether the level clips its own segment is decided on the degrees, not on the rounded
+        # point (which may land on the vertex for a level within rounding of the vertex's degree).
+        clips = plan.level_clips & (own_levels > plan.level_ylo) & (own_levels < plan.level_yhi)
+        floors = np.zeros_like(breaks)
+        floors[:, n_fixed : n_fixed + n_level] = np.where(clips, own_levels, 0.0)
         np.maximum(view, plan.level_low, out=view)
         np.minimum(view, plan.level_high, out=view)
     if n_cross:
@@ -446,18 +480,37 @@ def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFun
         a_lo, a_hi, b_lo, b_hi = plan.cross_values
         d_lo = ha * a_lo - hb * b_lo
         d_hi = ha * a_hi - hb * b_hi
-        crosses = d_lo * d_hi < 0.0
+        # A strict sign change (not the product's sign: for tiny levels it underflows to 0).
+        crosses = ((d_lo < 0.0) & (d_hi > 0.0)) | ((d_lo > 0.0) & (d_hi < 0.0))
         fraction = np.divide(d_lo, d_lo - d_hi, out=np.zeros_like(d_lo), where=crosses)
         x = plan.cross_lo + (plan.cross_hi - plan.cross_lo) * fraction
         # As for clip points: keep a crossing at least one ulp inside its range.
         breaks[:, n_fixed + n_level :] = np.clip(
             x, np.nextafter(plan.cross_lo, np.inf), np.nextafter(plan.cross_hi, -np.inf)
         )
-    if n_level or n_cross:
+    if n_level:
+        # Clamping can put several breakpoints on one ulp: the floor of any of them holds at
+        # both the first (the end of the piece before) and the last (the start of the piece
+        # after), so the tied ones are ordered by floor both ways and the larger floor is kept.
+        order = np.argsort(breaks, axis=1)
+        breaks = np.take_along_axis(breaks, order, axis=1)
+        floors = np.take_along_axis(floors, order, axis=1)
+        tied = breaks[:, 1:] == breaks[:, :-1]
+        if tied.any():  # a floor holds on all of its ulp: first forwards, then backwards
+            for _ in range(2):
+                np.maximum(floors[:, 1:], np.where(tied, floors[:, :-1], 0.0), out=floors[:, 1:])
+                np.maximum(floors[:, :-1], np.where(tied, floors[:, 1:], 0.0), out=floors[:, :-1])
+    elif n_cross:
         breaks.sort(axis=1)
     left, right = breaks[:, :-1], breaks[:, 1:]
     if plan.degree == 1 and not plan.jumps:
         values = function(breaks, levels)
+        # The universe's ends take the one-sided limits from inside: a term may jump there (a
+        # vertical side on the edge), and its value on the edge itself has no area.
+        inner = np.broadcast_to(plan.inner_ends, (n, 2))
+        values[:, [0, -1]] = function(np.ascontiguousarray(inner), levels)
+        if n_level:
+            np.maximum(values, floors, out=values)
         return ExactPieces(
             left,
             right,

@@ -20,7 +20,7 @@ from fuzzyslide import (
     Triangle,
 )
 from fuzzyslide.paper import paper_system
-from tests.strategies import two_input_systems
+from tests.strategies import conjunctive_systems, two_input_systems
 
 ROUNDING = 1e-12
 """Two evaluations of the same exact arithmetic in different batch layouts."""
@@ -185,6 +185,39 @@ def test_batch_equals_scalar_loop(system: MamdaniSystem, points: list[tuple[floa
     np.testing.assert_allclose(batch, loop, atol=ROUNDING, equal_nan=True)
 
 
+SCALAR_PATH = 1e-12
+"""The plain-Python scalar path against the vectorized engine: the same exact centroid, computed
+with a different order of operations (the output range is 2)."""
+
+
+NORMAL_COORDINATE = st.floats(-1.3, 1.3).map(lambda v: 0.0 if abs(v) < 1e-300 else v) | st.just(float("nan"))
+"""Inputs whose degrees are normal floats (or 0): a sub-normal degree has too few bits for 1e-12."""
+
+
+@given(conjunctive_systems(), st.lists(st.tuples(NORMAL_COORDINATE, NORMAL_COORDINATE), min_size=1, max_size=20))
+def test_scalar_fast_path_equals_the_vectorized_engine(
+    system: MamdaniSystem, points: list[tuple[float, float]]
+) -> None:
+    """Clipped, NaN and no-rule-fired points included; the fast path is taken (not a fallback)."""
+    from fuzzyslide.scalar import plan_scalar
+
+    assert plan_scalar(system) is not None
+    batch = system.evaluate(np.array(points))["z"]
+    loop = np.array([float(system.evaluate({"x": px, "y": py})["z"]) for px, py in points])
+    np.testing.assert_allclose(loop, batch, atol=SCALAR_PATH, equal_nan=True)
+
+
+def test_scalar_fast_path_is_taken_only_where_it_applies() -> None:
+    from fuzzyslide.scalar import plan_scalar
+
+    assert plan_scalar(paper_system()) is not None
+    assert plan_scalar(paper_system(integration="midpoint:1000")) is None
+    assert plan_scalar(paper_system(defuzzifier="bisector")) is None
+    x = InputVariable("x", 0, 1, {"lo": Triangle(0, 0, 1), "hi": Triangle(0, 1, 1)})  # vertical sides
+    y = OutputVariable("y", 0, 1, {"lo": Triangle(0, 0.2, 0.5), "hi": Triangle(0.5, 0.8, 1)})
+    assert plan_scalar(MamdaniSystem([x], [y], ["if x is lo then y is lo", "if x is hi then y is hi"])) is None
+
+
 @given(two_input_systems(), st.floats(-1, 1), st.floats(-1, 1), st.floats(-50, 50))
 def test_centroid_in_universe_and_shift_equivariant(system: MamdaniSystem, px: float, py: float, shift: float) -> None:
     value = float(system.evaluate({"x": px, "y": py})["z"])
@@ -271,3 +304,35 @@ def test_pickle_round_trip_rebuilds_the_same_system(system: MamdaniSystem) -> No
     points = np.random.default_rng(0).uniform(-1.5, 1.5, (50, 2))
     for name, values in system.evaluate(points).items():
         np.testing.assert_array_equal(copy.evaluate(points)[name], values)
+
+
+@pytest.mark.parametrize("x", [1e-3, 1e-100, 1.25e-172, 1e-300])
+def test_exact_centroid_is_scale_invariant_down_to_tiny_levels(x: float) -> None:
+    """Product implication, max aggregation: both levels are proportional to x, so the centroid
+    is the same for every x in (0, 1).  Found by the scalar-path test: the vectorized engine
+    missed a crossing when the product of two ~1e-172 differences underflowed to 0."""
+    a = InputVariable("a", -1, 1, {"A0": Triangle(0, 1.5, 2.5), "A1": Triangle(0, 1, 2)})
+    b = InputVariable("b", -1, 1, {"B": Triangle(-1, 0, 1)})
+    z = OutputVariable("z", -1, 1, {"C0": Triangle(0, 0, 1), "C1": Triangle(0, 0, 0.2)})
+    rules = ["if a is A0 and b is B then z is C0", "if a is A1 and b is B then z is C1"]
+    system = MamdaniSystem([a, b], [z], rules, implication="product")
+    reference = system.evaluate(np.array([[0.5, 0.0]]))["z"][0]
+    assert system.evaluate(np.array([[x, 0.0]]))["z"][0] == pytest.approx(reference, abs=ROUNDING)
+    assert float(system.evaluate({"a": x, "b": 0.0})["z"]) == pytest.approx(reference, abs=ROUNDING)
+
+
+@pytest.mark.parametrize("level", [0.5, 1e-3, 1e-9, 1e-15, 2.220446049250313e-16, 1e-100, 1e-250])
+def test_exact_centroid_of_a_clipped_triangle_at_any_level(level: float) -> None:
+    """Closed form: triangle (a, b, c) clipped at h is the trapezoid a + αy <= x <= c - βy,
+    0 <= y <= h, with centroid [(c² - a²) - (cβ + aα) h + (β² - α²) h²/3] / [2 (c - a) - (α + β) h].
+    At tiny levels the clip points lie within an ulp of the feet; the plateau must stay flat."""
+    a, b, c = -1.0, 0.0, 0.625
+    alpha, beta = b - a, c - b
+    expected = ((c * c - a * a) - (c * beta + a * alpha) * level + (beta**2 - alpha**2) * level**2 / 3) / (
+        2 * (c - a) - (alpha + beta) * level
+    )
+    x = InputVariable("x", 0, 1, {"up": Triangle(0, 1, 2)})
+    z = OutputVariable("z", -2, 2, {"t": Triangle(a, b, c)})
+    system = MamdaniSystem([x], [z], ["if x is up then z is t"])
+    assert system.evaluate(np.array([[level]]))["z"][0] == pytest.approx(expected, abs=ROUNDING)
+    assert float(system.evaluate({"x": level})["z"]) == pytest.approx(expected, abs=ROUNDING)

@@ -1,0 +1,258 @@
+"""One input point in plain Python: the fast path of a scalar call.
+
+numpy costs about a microsecond per call whatever the array size, so a single point through
+the vectorized engine pays for its ~45 calls, not for its arithmetic.  For the common
+Mamdani system -- clipped inputs with piecewise-linear terms, rules that are conjunctions of
+plain propositions (min or product), piecewise-linear output terms, min or product
+implication, max aggregation and the exact centroid -- this module evaluates one point in
+plain floats instead, and only touches what is non-zero:
+
+1. each input's terms whose support contains the input (a partition has one or two);
+2. the rules all of whose propositions are among those terms (a rule table has at most
+   four), found by dictionary lookup rather than by evaluating every rule;
+3. the output terms these rules activate, clipped (or scaled), and the exact centroid of
+   their maximum: each elementary interval between piece ends is split where two lines
+   cross, and each linear piece is integrated in closed form.
+
+The result is the vectorized engine's to rounding (a test compares the two on random systems).
+Systems outside the common case return None from :func:`plan_scalar` and keep the vectorized
+path.
+"""
+
+from __future__ import annotations
+
+import bisect
+import itertools
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from .integration import term_segments
+from .rules import Connective, Proposition
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .engine import MamdaniSystem
+
+__all__ = ["ScalarPlan", "plan_scalar"]
+
+Line = tuple[float, float, float, float]
+"""A linear piece ``(x0, y0, x1, y1)`` with ``x0 < x1``."""
+
+
+@dataclass(frozen=True)
+class _InputTerm:
+    column: int
+    low: float  # the membership is 0 outside (low, high)
+    high: float
+    xs: list[float]
+    ys: list[float]
+
+
+def _degree(term: _InputTerm, x: float) -> float:
+    """The piecewise-linear membership at ``x``, for ``x`` strictly inside the support."""
+    xs, ys = term.xs, term.ys
+    k = bisect.bisect_right(xs, x) - 1
+    x0, x1 = xs[k], xs[k + 1]
+    return ys[k] + (x - x0) / (x1 - x0) * (ys[k + 1] - ys[k])
+
+
+@dataclass(frozen=True)
+class _Output:
+    name: str
+    default: float
+    pieces: list[list[Line]]  # per output term: its non-zero linear pieces within the universe
+    by_rule: dict[int, list[tuple[int, float]]]  # rule -> (term, weight) of its consequents here
+
+
+@dataclass(frozen=True)
+class ScalarPlan:
+    """What :meth:`evaluate` needs, fixed when the system is built."""
+
+    lows: list[float]
+    highs: list[float]
+    inputs: list[list[_InputTerm]]
+    groups: list[tuple[tuple[int, ...], dict[tuple[int, ...], list[int]]]]
+    """Rules grouped by the inputs their propositions name, in order: for each group, the
+    tuple of input indices and a map from the tuple of term columns to the rules."""
+    product_and: bool
+    product_implication: bool
+    outputs: list[_Output]
+
+    def evaluate(self, point: list[float]) -> dict[str, float]:
+        """Crisp outputs at one point (floats, one per input, in the system's order)."""
+        active: list[list[tuple[int, float]]] = []
+        degrees: dict[int, float] = {}
+        for x, low, high, terms in zip(point, self.lows, self.highs, self.inputs, strict=True):
+            if x != x:  # NaN in, NaN out
+                return {o.name: math.nan for o in self.outputs}
+            x = low if x < low else high if x > high else x
+            here = []
+            for term in terms:
+                if term.low < x < term.high:
+                    mu = _degree(term, x)
+                    if mu > 0.0:
+                        here.append((term.column, mu))
+                        degrees[term.column] = mu
+            active.append(here)
+        firing: dict[int, float] = {}
+        for sources, table in self.groups:
+            for combination in itertools.product(*(active[i] for i in sources)):
+                rules = table.get(tuple(column for column, _ in combination))
+                if rules is None:
+                    continue
+                if self.product_and:
+                    value = 1.0
+                    for _, mu in combination:
+                        value *= mu
+                else:
+                    value = min(mu for _, mu in combination)
+                for r in rules:
+                    firing[r] = value
+        return {o.name: self._centroid(o, firing) for o in self.outputs}
+
+    def _centroid(self, output: _Output, firing: dict[int, float]) -> float:
+        levels: dict[int, float] = {}
+        by_rule = output.by_rule
+        for rule, value in firing.items():
+            for term, weight in by_rule.get(rule, ()):
+                level = value * weight
+                if level > levels.get(term, 0.0):
+                    levels[term] = level
+        lines: list[Line] = []
+        for term, h in levels.items():
+            for x0, y0, x1, y1 in output.pieces[term]:
+                if self.product_implication:
+                    lines.append((x0, y0 * h, x1, y1 * h))
+                elif y0 <= h and y1 <= h:
+                    lines.append((x0, y0, x1, y1))
+                elif y0 >= h and y1 >= h:
+                    lines.append((x0, h, x1, h))
+                else:  # the piece crosses the clip level (pieces narrower than an ulp dropped)
+                    xc = x0 + (h - y0) / (y1 - y0) * (x1 - x0)
+                    first, second = ((x0, y0, xc, h), (xc, h, x1, h)) if y0 < h else ((x0, h, xc, h), (xc, h, x1, y1))
+                    if xc > x0:
+                        lines.append(first)
+                    if x1 > xc:
+                        lines.append(second)
+        area, moment = _integrate_maximum(lines)
+        if not area > 0.0:
+            return output.default
+        return moment / area
+
+
+def _integrate_maximum(lines: list[Line]) -> tuple[float, float]:
+    """``∫ m`` and ``∫ x m`` of the maximum ``m`` of linear pieces (0 where none is defined).
+
+    The piece ends cut the line into elementary intervals; an interval covered by several
+    pieces is split where two of them cross, and between crossings the top piece is linear.
+    """
+    cuts = sorted({x for x0, _, x1, _ in lines for x in (x0, x1)})
+    cover: list[list[Line]] = [[] for _ in range(len(cuts) - 1)]
+    for line in lines:
+        for k in range(bisect.bisect_left(cuts, line[0]), bisect.bisect_left(cuts, line[2])):
+            cover[k].append(line)
+    area = moment = 0.0
+    for k, over in enumerate(cover):
+        if not over:
+            continue
+        a, b = cuts[k], cuts[k + 1]
+        if len(over) == 1:  # one piece: it is the maximum
+            x0, y0, x1, y1 = over[0]
+            ya, yb = y0 + (a - x0) / (x1 - x0) * (y1 - y0), y0 + (b - x0) / (x1 - x0) * (y1 - y0)
+            area += 0.5 * (b - a) * (ya + yb)
+            moment += (b - a) * (ya * (2 * a + b) + yb * (a + 2 * b)) / 6.0
+            continue
+        values = [
+            (y0 + (a - x0) / (x1 - x0) * (y1 - y0), y0 + (b - x0) / (x1 - x0) * (y1 - y0)) for x0, y0, x1, y1 in over
+        ]
+        points = [a, b]
+        for (p0, p1), (q0, q1) in itertools.combinations(values, 2):
+            d0, d1 = p0 - q0, p1 - q1
+            if (d0 < 0 < d1) or (d1 < 0 < d0):
+                points.append(a + d0 / (d0 - d1) * (b - a))
+        if len(points) > 2:
+            points.sort()
+        width = b - a
+        # The maximum at each point; between consecutive points one line is on top, so the
+        # maximum is linear there and these values are its ends.
+        tops = [max(p + (u - a) / width * (q - p) for p, q in values) for u in points]
+        for u, v, yu, yv in zip(points, points[1:], tops, tops[1:], strict=False):
+            area += 0.5 * (v - u) * (yu + yv)
+            moment += (v - u) * (yu * (2 * u + v) + yv * (u + 2 * v)) / 6.0
+    return area, moment
+
+
+def plan_scalar(system: MamdaniSystem) -> ScalarPlan | None:
+    """The plain-Python plan of ``system``, or None if the system is outside the common case
+    (see the module's docstring)."""
+    if system.conjunction.key not in ("minimum", "product") or system.implication.key not in ("minimum", "product"):
+        return None
+    if any(v.out_of_range != "clip" for v in system.inputs):
+        return None
+    inputs: list[list[_InputTerm]] = []
+    offset: dict[str, int] = {}
+    column = 0
+    for v in system.inputs:
+        offset[v.name] = column
+        terms = []
+        for _, f in v.terms:
+            if not f.is_piecewise_linear:
+                return None
+            xs, ys = (a.tolist() for a in f.vertices())
+            if any(y != 0.0 for y in (ys[0], ys[-1])) or any(b <= a for a, b in itertools.pairwise(xs)):
+                # Shoulders and jumps would need the general membership code: keep it simple.
+                return None
+            terms.append(_InputTerm(column, xs[0], xs[-1], xs, ys))
+            column += 1
+        inputs.append(terms)
+    index = {v.name: i for i, v in enumerate(system.inputs)}
+    grouped: dict[tuple[int, ...], dict[tuple[int, ...], list[int]]] = {}
+    for r, rule in enumerate(system.rules):
+        a = rule.antecedent
+        propositions = [a] if isinstance(a, Proposition) else list(a.operands) if isinstance(a, Connective) else []
+        if not propositions or (isinstance(a, Connective) and a.operator != "and"):
+            return None
+        if not all(isinstance(p, Proposition) and not p.hedges for p in propositions):
+            return None
+        sources = tuple(index[p.variable] for p in propositions)  # type: ignore[union-attr]
+        columns = tuple(
+            offset[p.variable] + system.inputs[index[p.variable]].index(p.term)  # type: ignore[union-attr]
+            for p in propositions
+        )
+        grouped.setdefault(sources, {}).setdefault(columns, []).append(r)
+    outputs = []
+    for plan in system._default_plans:
+        variable = plan.variable
+        if (
+            plan.exact is None
+            or plan.defuzzifier.key != "centroid"
+            or plan.aggregation.key != "maximum"
+            or plan.exact.degree > 1
+        ):
+            return None
+        pieces = []
+        for _, f in variable.terms:
+            xs, ys = f.vertices()
+            pieces.append([(s.x0, s.y0, s.x1, s.y1) for s in term_segments(xs, ys, variable.low, variable.high, 0)])
+        by_rule: dict[int, list[tuple[int, float]]] = {}
+        for r, t, w in zip(
+            plan.consequent_rule.tolist(),
+            plan.consequent_term.tolist(),
+            (
+                plan.consequent_weight.tolist()
+                if plan.consequent_weight is not None
+                else [1.0] * plan.consequent_rule.size
+            ),
+            strict=True,
+        ):
+            by_rule.setdefault(int(r), []).append((int(t), float(w)))
+        outputs.append(_Output(variable.name, float(variable.default), pieces, by_rule))
+    return ScalarPlan(
+        lows=[float(v.low) for v in system.inputs],
+        highs=[float(v.high) for v in system.inputs],
+        inputs=inputs,
+        groups=list(grouped.items()),
+        product_and=system.conjunction.key == "product",
+        product_implication=system.implication.key == "product",
+        outputs=outputs,
+    )
