@@ -308,31 +308,35 @@ def _loop_benchmarks(repeats: int, dry_run: bool, scalar_latency: dict[str, floa
 
 
 def _monte_carlo_benchmark(quick: bool, dry_run: bool, pinned: bool) -> dict[str, Any]:
-    """Robot-seconds simulated per wall-clock second: N robots at once, shared among the cores."""
+    """Robot-seconds simulated per wall-clock second: N robots at once, shared among the cores,
+    in the nominal scenario (perturbed robots: the command line's default) and in the uncertain
+    one (eq. 23, whose sines of large arguments make it about 4x dearer)."""
     from fuzzyslide.ddmr.scenarios import monte_carlo
 
-    robots, duration = (4, 0.02) if dry_run else ((1000, 1.0) if quick else (1000, 20.0))
+    robots, duration = (4, 0.02) if dry_run else ((500, 1.0) if quick else (1000, 20.0))
     affinity = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
     if pinned and affinity is not None:
         os.sched_setaffinity(0, range(os.cpu_count() or 1))
+    out: dict[str, Any] = {"robots": robots, "duration_seconds": duration, "scenarios": {}}
     try:
         cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-        print(f"  Monte-Carlo: {robots} robots x {duration} s on {cores} cores", file=sys.stderr, flush=True)
-        start = time.perf_counter()
-        result = monte_carlo(robots, seed=0, scenario="uncertain", duration=duration)
-        elapsed = time.perf_counter() - start
+        out["cores"] = cores
+        for scenario in ("nominal", "uncertain"):
+            print(
+                f"  Monte-Carlo: {robots} robots x {duration} s, {scenario}, {cores} cores", file=sys.stderr, flush=True
+            )
+            start = time.perf_counter()
+            result = monte_carlo(robots, seed=0, scenario=scenario, duration=duration)
+            elapsed = time.perf_counter() - start
+            out["scenarios"][scenario] = {
+                "seconds": elapsed,
+                "robot_seconds_per_second": robots * duration / elapsed,
+                "tracking_fraction": result.tracking_fraction,
+            }
     finally:
         if pinned and affinity is not None:
             os.sched_setaffinity(0, affinity)
-    return {
-        "scenario": "uncertain",
-        "robots": robots,
-        "duration_seconds": duration,
-        "cores": cores,
-        "seconds": elapsed,
-        "robot_seconds_per_second": robots * duration / elapsed,
-        "tracking_fraction": result.tracking_fraction,
-    }
+    return out
 
 
 def _lookup_benchmarks(repeats: int, n: int, scalar_calls: int, dry_run: bool) -> dict[str, Any]:
@@ -453,10 +457,16 @@ def _format(report: dict[str, Any]) -> str:
     mc = report["monte_carlo"]
     lines += [
         "",
-        f"Monte-Carlo ({mc['scenario']}): {mc['robots']} robots × {mc['duration_seconds']:g} s in "
-        f"{mc['seconds']:.1f} s on {mc['cores']} cores: {mc['robot_seconds_per_second']:.0f} robot-seconds per second "
-        f"({100 * mc['tracking_fraction']:.0f}% track).",
+        f"Monte-Carlo: {mc['robots']} robots × {mc['duration_seconds']:g} s, shared among {mc['cores']} cores:",
+        "",
+        "| scenario | seconds | robot-seconds per second | tracking |",
+        "|---|---:|---:|---:|",
     ]
+    for scenario, row in mc["scenarios"].items():
+        lines.append(
+            f"| {scenario} | {row['seconds']:.1f} | {row['robot_seconds_per_second']:.0f} | "
+            f"{100 * row['tracking_fraction']:.0f}% |"
+        )
     return "\n".join(lines)
 
 

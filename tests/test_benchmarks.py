@@ -29,3 +29,9 @@ def test_benchmark_dry_run(tmp_path: Path) -> None:
     assert set(libraries) >= {"fuzzyslide (exact)", "pyfuzzylite (centroid 1000)", "simpful (1000 subdivisions)"}
     # The benchmark's own accuracy column is computed, not assumed: exact against itself is 0.
     assert libraries["fuzzyslide (exact)"]["max_abs_error_vs_exact"] == 0.0
+    # The DDMR sections ran: a controller-in-the-loop run per mode, a projection per peer, and
+    # the Monte-Carlo throughput in both scenarios.
+    loop = report["controller_in_the_loop"]
+    assert set(loop["seconds"]) == {"lookup", "inference"} and loop["fuzzy_calls"] == 2 * 50
+    assert set(loop["projected_seconds"]) == set(libraries) - {"fuzzyslide (exact)", "fuzzyslide (midpoint:1000)"}
+    assert set(report["monte_carlo"]["scenarios"]) == {"nominal", "uncertain"}

@@ -374,7 +374,7 @@ def monte_carlo(
     robots: int,
     *,
     seed: int = 0,
-    scenario: str = "uncertain",
+    scenario: str = "nominal",
     workers: int | None = None,
     **options: Any,
 ) -> MonteCarloResult:
@@ -383,7 +383,8 @@ def monte_carlo(
     Parameters are drawn uniformly within :data:`MONTE_CARLO_RANGES` of Table 5's values,
     initial poses within :data:`POSE_RANGES` of the paper's start.  The N controllers step
     as one vectorized controller (no Python loop over robots).  ``options`` go to
-    :func:`run_scenario`.
+    :func:`run_scenario`.  The default scenario is the command line's (``nominal``: the
+    perturbed parameters are the uncertainty); any of :data:`SCENARIOS` may be given.
 
     Parameters
     ----------
