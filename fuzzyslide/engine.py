@@ -179,6 +179,12 @@ class _OutputPlan:
     nodes: FloatArray | None = None
     node_degrees: FloatArray | None = None
     per_point_cost: int = 1
+    consequents: list[tuple[int, int, float]] = field(default_factory=list)
+    """(rule, term, weight) of every consequent on this output, as given to the plan."""
+    subplans: dict[int, _OutputPlan] = field(default_factory=dict)
+    """Plans restricted to a subset of the contributions (bit mask), built on demand."""
+    restricted: bool = False
+    """A plan of a subset already: its points are not grouped again."""
     function: AggregatedFunction = field(init=False)
 
     def __post_init__(self) -> None:
@@ -219,6 +225,16 @@ class _OutputPlan:
                 return aggregation.reduce(implication(levels[:, :, None], mu), axis=1)
 
         self.function = function
+
+
+SPARSE_MIN_POINTS = 512
+"""Exact defuzzification groups the points by their active terms from this many points on."""
+SPARSE_MIN_TERMS = 4
+"""... for outputs with more contributions than this (fewer gain nothing)."""
+SPARSE_MIN_GROUP = 16
+"""... unless the groups average fewer points than this (then one dense pass is cheaper)."""
+SPARSE_MAX_PLANS = 1024
+"""Restricted plans kept per output (each is small; past this they are rebuilt when needed)."""
 
 
 class MamdaniSystem:
@@ -525,6 +541,7 @@ class MamdaniSystem:
         else:
             contribution_terms = np.array([position[t] for t in term_idx.tolist()], dtype=np.intp)
         plan = _OutputPlan(
+            consequents=list(consequents),
             variable=variable,
             defuzzifier=defuzzifier,
             integration=integration,
@@ -723,7 +740,7 @@ class MamdaniSystem:
         if not defuzzifier.integrates:
             value = WeightedAverage.from_activations(act, plan.centers)
         elif plan.exact is not None:
-            value = defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))
+            value = self._exact(plan, firing, levels)
         elif plan.nodes is not None and plan.node_degrees is not None:
             # Sampled: the term degrees at the fixed nodes were computed when the plan was made.
             implied = plan.implication.function(levels[:, :, None], plan.node_degrees)
@@ -738,6 +755,39 @@ class MamdaniSystem:
         if not math.isnan(variable.default):
             value = np.where(np.isnan(value), variable.default, value)
         return value, (act if details else None)
+
+    def _exact(self, plan: _OutputPlan, firing: FloatArray, levels: FloatArray) -> FloatArray:
+        """Exact defuzzification; many points with few active terms each go by groups.
+
+        Under max aggregation a contribution at level 0 adds nothing, so the points whose active
+        contributions are the same subset can be integrated with a plan of that subset alone:
+        far fewer breakpoints (a partition activates two or three of its terms).
+        """
+        n, width = levels.shape
+        if plan.restricted or plan.merge_starts is None or n < SPARSE_MIN_POINTS or not SPARSE_MIN_TERMS < width <= 62:
+            return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))  # type: ignore[arg-type]
+        signature = (levels > 0.0) @ (np.int64(1) << np.arange(width, dtype=np.int64))
+        groups, inverse, counts = np.unique(signature, return_inverse=True, return_counts=True)
+        if groups.size > n // SPARSE_MIN_GROUP:  # too scattered: one dense pass is cheaper
+            return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))  # type: ignore[arg-type]
+        value = np.full(n, math.nan)
+        order = np.argsort(inverse, kind="stable")
+        ends = np.cumsum(counts)
+        terms = plan.consequent_term[plan.merge_starts]
+        for mask, stop, count in zip(groups.tolist(), ends.tolist(), counts.tolist(), strict=True):
+            if mask == 0:  # no rule fired: the caller puts the default there
+                continue
+            rows = order[stop - count : stop]
+            sub = plan.subplans.get(mask)
+            if sub is None:
+                chosen = {int(terms[k]) for k in range(width) if mask >> k & 1}
+                consequents = [c for c in plan.consequents if c[1] in chosen]
+                sub = self._plan_output(plan.variable, consequents, plan.integration)
+                sub.restricted = True
+                if len(plan.subplans) < SPARSE_MAX_PLANS:
+                    plan.subplans[mask] = sub
+            value[rows] = self._defuzzify(sub, firing[rows], False)[0]
+        return value
 
     @staticmethod
     def _term_activation(plan: _OutputPlan, act: FloatArray) -> FloatArray:

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from fuzzyslide import (
@@ -336,3 +336,20 @@ def test_exact_centroid_of_a_clipped_triangle_at_any_level(level: float) -> None
     system = MamdaniSystem([x], [z], ["if x is up then z is t"])
     assert system.evaluate(np.array([[level]]))["z"][0] == pytest.approx(expected, abs=ROUNDING)
     assert float(system.evaluate({"x": level})["z"]) == pytest.approx(expected, abs=ROUNDING)
+
+
+@settings(max_examples=60, deadline=None)
+@given(two_input_systems(aggregation="maximum"), st.integers(0, 2**32 - 1))
+def test_grouped_exact_path_equals_the_dense_one(system: MamdaniSystem, seed: int) -> None:
+    """From SPARSE_MIN_POINTS points on, exact max-aggregated outputs are integrated in groups
+    of points with the same active terms; small batches take the dense path over all terms."""
+    from unittest import mock
+
+    from fuzzyslide import engine
+
+    points = np.random.default_rng(seed).uniform(-1.2, 1.2, (4 * engine.SPARSE_MIN_POINTS, 2))
+    small = engine.SPARSE_MIN_POINTS // 4
+    with mock.patch.object(engine, "SPARSE_MIN_TERMS", 1):  # group even these small outputs
+        grouped = system.evaluate(points)["z"]
+        dense = np.concatenate([system.evaluate(points[k : k + small])["z"] for k in range(0, len(points), small)])
+    np.testing.assert_allclose(grouped, dense, atol=ROUNDING, equal_nan=True)
