@@ -183,8 +183,6 @@ class _OutputPlan:
     """(rule, term, weight) of every consequent on this output, as given to the plan."""
     subplans: dict[int, _OutputPlan] = field(default_factory=dict)
     """Plans restricted to a subset of the contributions (bit mask), built on demand."""
-    restricted: bool = False
-    """A plan of a subset already: its points are not grouped again."""
     function: AggregatedFunction = field(init=False)
 
     def __post_init__(self) -> None:
@@ -764,7 +762,7 @@ class MamdaniSystem:
         far fewer breakpoints (a partition activates two or three of its terms).
         """
         n, width = levels.shape
-        if plan.restricted or plan.merge_starts is None or n < SPARSE_MIN_POINTS or not SPARSE_MIN_TERMS < width <= 62:
+        if plan.merge_starts is None or n < SPARSE_MIN_POINTS or not SPARSE_MIN_TERMS < width <= 62:
             return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))  # type: ignore[arg-type]
         signature = (levels > 0.0) @ (np.int64(1) << np.arange(width, dtype=np.int64))
         groups, inverse, counts = np.unique(signature, return_inverse=True, return_counts=True)
@@ -778,15 +776,18 @@ class MamdaniSystem:
             if mask == 0:  # no rule fired: the caller puts the default there
                 continue
             rows = order[stop - count : stop]
+            # The subset's contributions are its terms in increasing order, as the parent's are.
+            columns = [k for k in range(width) if mask >> k & 1]
             sub = plan.subplans.get(mask)
             if sub is None:
-                chosen = {int(terms[k]) for k in range(width) if mask >> k & 1}
+                chosen = {int(terms[k]) for k in columns}
                 consequents = [c for c in plan.consequents if c[1] in chosen]
                 sub = self._plan_output(plan.variable, consequents, plan.integration)
-                sub.restricted = True
                 if len(plan.subplans) < SPARSE_MAX_PLANS:
                     plan.subplans[mask] = sub
-            value[rows] = self._defuzzify(sub, firing[rows], False)[0]
+            assert sub.exact is not None  # a subset of an exact plan's terms
+            sub_levels = levels[np.ix_(rows, np.array(columns, dtype=np.intp))]
+            value[rows] = plan.defuzzifier.exact(integrate_exact(sub.exact, sub_levels, sub.function))
         return value
 
     @staticmethod
