@@ -81,7 +81,6 @@ class ScalarPlan:
     def evaluate(self, point: list[float]) -> dict[str, float]:
         """Crisp outputs at one point (floats, one per input, in the system's order)."""
         active: list[list[tuple[int, float]]] = []
-        degrees: dict[int, float] = {}
         for x, low, high, terms in zip(point, self.lows, self.highs, self.inputs, strict=True):
             if x != x:  # NaN in, NaN out
                 return {o.name: math.nan for o in self.outputs}
@@ -92,7 +91,6 @@ class ScalarPlan:
                     mu = _degree(term, x)
                     if mu > 0.0:
                         here.append((term.column, mu))
-                        degrees[term.column] = mu
             active.append(here)
         firing: dict[int, float] = {}
         for sources, table in self.groups:
