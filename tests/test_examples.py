@@ -56,8 +56,9 @@ def test_readme_fsmc_section_runs(monkeypatch: pytest.MonkeyPatch, capsys: pytes
 
 def test_ddmr_paper_figures_example(tmp_path: Path) -> None:
     example = _example("ddmr_paper_figures")
-    results = example.main(["--out", str(tmp_path), "--duration", "0.3"])
+    results = example.main(["--out", str(tmp_path), "--duration", "0.3", "--tuning", "smooth"])
     assert [r.name for r in results] == ["nominal", "uncertain", "saturated", "disturbed"]
+    assert all("tuning smooth" in r.metrics["map"] for r in results)
     for name in ("nominal", "uncertain", "saturated", "disturbed"):
         assert (tmp_path / f"{name}.png").read_bytes()[:4] == b"\x89PNG"
     import json
