@@ -468,10 +468,13 @@ def _monte_carlo(args: argparse.Namespace, fuzzy_map: Any, mode: Literal["infere
     if scenario not in SCENARIOS:
         raise ParameterError(f"--monte-carlo runs one scenario, but got {args.scenario!r}")
 
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError(f"--workers must be at least 1, but got {args.workers}")
     result = monte_carlo(
         args.monte_carlo,
         seed=args.seed,
         scenario=scenario,
+        workers=args.workers,
         progress=_progress_bar(f"{args.monte_carlo} robots, {scenario}"),
         **_ddmr_options(args, fuzzy_map, mode),
     )
@@ -629,6 +632,12 @@ def _parser() -> argparse.ArgumentParser:
         help="run HDFSMC, a PI velocity loop and a boundary-layer SMC; one table, paths plotted together",
     )
     ddmr.add_argument("--seed", type=int, default=0, help="random seed of --monte-carlo")
+    ddmr.add_argument(
+        "--workers",
+        type=int,
+        metavar="P",
+        help="processes sharing the --monte-carlo robots (default: one per core, at least 250 robots each)",
+    )
     ddmr.set_defaults(handler=_ddmr)
     return parser
 

@@ -236,6 +236,8 @@ def test_monte_carlo_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-d
         "2",
         "--duration",
         "0.3",
+        "--workers",
+        "2",
         "--out",
         str(tmp_path),
     ]
@@ -245,6 +247,8 @@ def test_monte_carlo_cli(tmp_path, capsys) -> None:  # type: ignore[no-untyped-d
     assert summary["robots"] == 4 and "p50" in summary["final_position_error_percentiles"]
     assert (tmp_path / "monte-carlo.png").exists()
     assert main(["ddmr", "--scenario", "all", "--monte-carlo", "2", "--out", str(tmp_path)]) == 2
+    assert main(["ddmr", "--monte-carlo", "2", "--workers", "0", "--out", str(tmp_path)]) == 2
+    assert "--workers must be at least 1, but got 0" in capsys.readouterr().err
 
 
 def test_compare_runs_every_controller(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
