@@ -182,6 +182,13 @@ def test_ddmr_cli_writes_its_outputs(tmp_path, capsys) -> None:  # type: ignore[
     assert (tmp_path / "disturbed.csv").read_text().startswith("t,x,y,theta")
 
 
+def test_unknown_options_are_clear_errors() -> None:
+    with pytest.raises(ValueError, match="mapping must be one of sign, literal, decoupled, but got 'foo'"):
+        run_scenario("nominal", mapping="foo", duration=0.01)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="unknown tuning 'fast'; expected one of: paper, smooth"):
+        run_scenario("nominal", tuning="fast", duration=0.01)
+
+
 def test_literal_eq18_mapping_does_not_track() -> None:
     """As printed, eq. (18) leaves one wheel unable to brake (NOTES.md): measured RMS 7 m after 5 s of 8."""
     result = run_scenario("nominal", mapping="literal", duration=8.0)

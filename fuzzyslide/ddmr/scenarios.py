@@ -193,11 +193,15 @@ def run_scenario(
         description += f", tuning {tuning}"
     # The controller knows the nominal robot (b̃ and the measured velocities use it).
     coupling = nominal.b_tilde_coupling(gains["kp"])
-    combine = {
+    mappings = {
         "sign": sign_of_b_tilde(coupling),
         "literal": literal_eq18(coupling),
         "decoupled": decoupled([[0.5, 0.5], [0.5, -0.5]]),
-    }[mapping or overrides.get("mapping", "sign")]
+    }
+    chosen = mapping or overrides.get("mapping", "sign")
+    if chosen not in mappings:
+        raise ValueError(f"mapping must be one of {', '.join(mappings)}, but got {chosen!r}")
+    combine = mappings[chosen]
     lower: Any
     if controller == "hdfsmc":
         lower = DecentralizedFSMC(channels, combine, saturation=scenario.saturation)
