@@ -271,59 +271,40 @@ class RobotPlant:
             x1, x2, x3, x4, x5, xr, yr = (state[..., k] for k in range(7))
             tau_r, tau_l = torque[..., 0], torque[..., 1]
             sin, cos = np.sin, np.cos
-        try:
-            return self._integrate(t, x1, x2, x3, x4, x5, xr, yr, tau_r, tau_l, sample_time, sin, cos, scalar)
-        except (ValueError, OverflowError):  # math.sin(inf) and the like: the one robot diverged
-            return np.full(7, math.nan)
-
-    def _integrate(
-        self,
-        t: float,
-        x1: Any,
-        x2: Any,
-        x3: Any,
-        x4: Any,
-        x5: Any,
-        xr: Any,
-        yr: Any,
-        tau_r: Any,
-        tau_l: Any,
-        sample_time: float,
-        sin: Callable[[Any], Any],
-        cos: Callable[[Any], Any],
-        scalar: bool,
-    ) -> FloatArray:
         h = sample_time / self.substeps
         half, sixth = 0.5 * h, h / 6.0
         c, uncertain, matrix_g2, disturbance = self._constants, self.uncertain, self.matrix_g2, self.disturbance
-        start = time_terms(t, uncertain=uncertain)
-        for j in range(self.substeps):
-            middle = time_terms(t + j * h + half, uncertain=uncertain)
-            end = time_terms(t + (j + 1) * h, uncertain=uncertain)
-            d = 0.0 if disturbance is None else disturbance(t + j * h)
-            ar, al = tau_r + d, tau_l + d
-            a1, a2, a3, a4, a5 = _rates(start, x1, x2, x3, x4, x5, ar, al, c, uncertain, matrix_g2, sin, cos)
-            b1, b2, b3, b4, b5 = _rates(
-                middle, x1 + half * a1, x2 + half * a2, x3 + half * a3, x4 + half * a4, x5 + half * a5,
-                ar, al, c, uncertain, matrix_g2, sin, cos,
-            )  # fmt: skip
-            c1, c2, c3, c4, c5 = _rates(
-                middle, x1 + half * b1, x2 + half * b2, x3 + half * b3, x4 + half * b4, x5 + half * b5,
-                ar, al, c, uncertain, matrix_g2, sin, cos,
-            )  # fmt: skip
-            d1, d2, d3, d4, d5 = _rates(
-                end, x1 + h * c1, x2 + h * c2, x3 + h * c3, x4 + h * c4, x5 + h * c5,
-                ar, al, c, uncertain, matrix_g2, sin, cos,
-            )  # fmt: skip
-            x1 = x1 + sixth * (a1 + 2.0 * (b1 + c1) + d1)
-            x2 = x2 + sixth * (a2 + 2.0 * (b2 + c2) + d2)
-            x3 = x3 + sixth * (a3 + 2.0 * (b3 + c3) + d3)
-            x4 = x4 + sixth * (a4 + 2.0 * (b4 + c4) + d4)
-            x5 = x5 + sixth * (a5 + 2.0 * (b5 + c5) + d5)
-            # The reference's rates depend on time alone: RK4 reduces to Simpson's rule.
-            xr = xr + sixth * (start[0] + 4.0 * middle[0] + end[0])
-            yr = yr + sixth * (start[1] + 4.0 * middle[1] + end[1])
-            start = end
+        try:
+            start = time_terms(t, uncertain=uncertain)
+            for j in range(self.substeps):
+                middle = time_terms(t + j * h + half, uncertain=uncertain)
+                end = time_terms(t + (j + 1) * h, uncertain=uncertain)
+                d = 0.0 if disturbance is None else disturbance(t + j * h)
+                ar, al = tau_r + d, tau_l + d
+                a1, a2, a3, a4, a5 = _rates(start, x1, x2, x3, x4, x5, ar, al, c, uncertain, matrix_g2, sin, cos)
+                b1, b2, b3, b4, b5 = _rates(
+                    middle, x1 + half * a1, x2 + half * a2, x3 + half * a3, x4 + half * a4, x5 + half * a5,
+                    ar, al, c, uncertain, matrix_g2, sin, cos,
+                )  # fmt: skip
+                c1, c2, c3, c4, c5 = _rates(
+                    middle, x1 + half * b1, x2 + half * b2, x3 + half * b3, x4 + half * b4, x5 + half * b5,
+                    ar, al, c, uncertain, matrix_g2, sin, cos,
+                )  # fmt: skip
+                d1, d2, d3, d4, d5 = _rates(
+                    end, x1 + h * c1, x2 + h * c2, x3 + h * c3, x4 + h * c4, x5 + h * c5,
+                    ar, al, c, uncertain, matrix_g2, sin, cos,
+                )  # fmt: skip
+                x1 = x1 + sixth * (a1 + 2.0 * (b1 + c1) + d1)
+                x2 = x2 + sixth * (a2 + 2.0 * (b2 + c2) + d2)
+                x3 = x3 + sixth * (a3 + 2.0 * (b3 + c3) + d3)
+                x4 = x4 + sixth * (a4 + 2.0 * (b4 + c4) + d4)
+                x5 = x5 + sixth * (a5 + 2.0 * (b5 + c5) + d5)
+                # The reference's rates depend on time alone: RK4 reduces to Simpson's rule.
+                xr = xr + sixth * (start[0] + 4.0 * middle[0] + end[0])
+                yr = yr + sixth * (start[1] + 4.0 * middle[1] + end[1])
+                start = end
+        except (ValueError, OverflowError):  # math.sin(inf) and the like: the one robot diverged
+            return np.full(7, math.nan)
         if scalar:
             return np.array([x1, x2, x3, x4, x5, xr, yr])
         return np.stack(np.broadcast_arrays(x1, x2, x3, x4, x5, xr, yr), axis=-1)
