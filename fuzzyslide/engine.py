@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ._typing import ArrayLike, BoolArray, FloatArray, IntArray
+from .cells import Cell, CellIndex
 from .defuzzify import Defuzzifier, WeightedAverage, lookup_defuzzifier
 from .errors import BuildError, EvaluationError, FuzzySlideError
 from .hedges import HEDGES
@@ -40,12 +41,15 @@ from .integration import (
     ExactPlan,
     Integration,
     SmoothPlan,
+    StaircasePlan,
     integrate_adaptive,
     integrate_exact,
     parse_integration,
     plan_exact,
     plan_smooth,
+    plan_staircase,
     smooth_breaks,
+    staircase_totals,
     term_segments,
 )
 from .membership import MembershipFunction, Singleton
@@ -174,6 +178,7 @@ class _OutputPlan:
     terms: _StackedMembership
     centers: FloatArray
     exact: ExactPlan | None = None
+    staircase: StaircasePlan | None = None
     smooth: SmoothPlan | None = None
     smooth_functions: list[MembershipFunction] = field(default_factory=list)
     nodes: FloatArray | None = None
@@ -225,6 +230,15 @@ class _OutputPlan:
         self.function = function
 
 
+CELL_MIN_POINTS = 4096
+"""Batches of this many points or more are grouped by input cell (:mod:`.cells`) when the
+rules allow it: below, sorting the points costs more than evaluating every rule."""
+CELL_MIN_GROUP = 32
+"""... unless the cells average fewer points than this."""
+CELL_MAX_CACHED = 4096
+"""Cells kept per system (each is small; past this they are rebuilt when needed)."""
+STAIRCASE_COST = 8
+"""Floats held per point and entry of a :class:`StaircasePlan` (for the chunk size)."""
 SPARSE_MIN_POINTS = 512
 """Exact defuzzification groups the points by their active terms from this many points on."""
 SPARSE_MIN_TERMS = 4
@@ -360,6 +374,8 @@ class MamdaniSystem:
         self._default_plans = self._plans[str(self.integration)] = self._plan_outputs(self.integration)
         self._cost = max(p.per_point_cost for p in self._default_plans)
         self._scalar = plan_scalar(self)
+        sparse_rules = self._identity_order and not self._needs_atoms and self._and_rules.size > 0
+        self._cells = CellIndex.build([[f for _, f in v.terms] for v in self.inputs]) if sparse_rules else None
 
     # ------------------------------------------------------------------ compilation
 
@@ -593,6 +609,11 @@ class MamdaniSystem:
                     f"{where}: exact '{defuzzifier.key}' is not available with '{aggregation.key}' "
                     "aggregation; use a sampled integration such as 'midpoint:1000'"
                 )
+            if self.implication.key == "minimum" and aggregation.key == "maximum" and defuzzifier.key == "centroid":
+                # The common case has a sort-free closed form (see StaircasePlan).
+                plan.staircase = plan_staircase(contribution_terms.tolist(), segments, plan.exact.fixed)
+                plan.per_point_cost = STAIRCASE_COST * plan.staircase.entries
+                return plan
             breaks = plan.exact.fixed.size + plan.exact.level_contribution.size + plan.exact.cross_contribution[0].size
             plan.per_point_cost = (
                 breaks * (plan.exact.gauss_nodes.size if plan.exact.jumps or plan.exact.degree > 1 else 1) * n_contrib
@@ -763,32 +784,117 @@ class MamdaniSystem:
         """
         n, width = levels.shape
         if plan.merge_starts is None or n < SPARSE_MIN_POINTS or not SPARSE_MIN_TERMS < width <= 62:
-            return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))  # type: ignore[arg-type]
+            return self._integrate_exact(plan, levels)
         signature = (levels > 0.0) @ (np.int64(1) << np.arange(width, dtype=np.int64))
         groups, inverse, counts = np.unique(signature, return_inverse=True, return_counts=True)
         if groups.size > n // SPARSE_MIN_GROUP:  # too scattered: one dense pass is cheaper
-            return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))  # type: ignore[arg-type]
+            return self._integrate_exact(plan, levels)
         value = np.full(n, math.nan)
         order = np.argsort(inverse, kind="stable")
         ends = np.cumsum(counts)
-        terms = plan.consequent_term[plan.merge_starts]
         for mask, stop, count in zip(groups.tolist(), ends.tolist(), counts.tolist(), strict=True):
             if mask == 0:  # no rule fired: the caller puts the default there
                 continue
             rows = order[stop - count : stop]
             # The subset's contributions are its terms in increasing order, as the parent's are.
             columns = [k for k in range(width) if mask >> k & 1]
-            sub = plan.subplans.get(mask)
-            if sub is None:
-                chosen = {int(terms[k]) for k in columns}
-                consequents = [c for c in plan.consequents if c[1] in chosen]
-                sub = self._plan_output(plan.variable, consequents, plan.integration)
-                if len(plan.subplans) < SPARSE_MAX_PLANS:
-                    plan.subplans[mask] = sub
-            assert sub.exact is not None  # a subset of an exact plan's terms
             sub_levels = levels[np.ix_(rows, np.array(columns, dtype=np.intp))]
-            value[rows] = plan.defuzzifier.exact(integrate_exact(sub.exact, sub_levels, sub.function))
+            value[rows] = self._integrate_exact(self._subplan(plan, mask), sub_levels)
         return value
+
+    def _subplan(self, plan: _OutputPlan, mask: int) -> _OutputPlan:
+        """The plan of ``plan``'s contributions in the bit mask (max aggregation), cached."""
+        sub = plan.subplans.get(mask)
+        if sub is None:
+            assert plan.merge_starts is not None  # contributions are terms only under max aggregation
+            terms = plan.consequent_term[plan.merge_starts]
+            chosen = {int(terms[k]) for k in range(terms.size) if mask >> k & 1}
+            consequents = [c for c in plan.consequents if c[1] in chosen]
+            sub = self._plan_output(plan.variable, consequents, plan.integration)
+            if len(plan.subplans) < SPARSE_MAX_PLANS:
+                plan.subplans[mask] = sub
+        return sub
+
+    def _cell(self, code: int) -> Cell:
+        """The rules and output terms that can be active in one cell (see :mod:`.cells`), cached."""
+        assert self._cells is not None
+        cell = self._cells.cache.get(code)
+        if cell is not None:
+            return cell
+        active = np.r_[self._cells.active_columns(code, self._n_columns), True, False]  # + the pads' 1 and 0
+        rules = np.flatnonzero(active[self._and_atoms].all(axis=0))
+        outputs = []
+        for plan in self._default_plans:  # the consequents are the same under every integration
+            selected = np.flatnonzero(np.isin(plan.consequent_rule, rules))
+            terms = plan.consequent_term[selected]
+            starts = np.flatnonzero(np.r_[True, terms[1:] != terms[:-1]]) if terms.size else selected
+            mask = 0
+            if terms.size and plan.merge_starts is not None:
+                contributions = np.searchsorted(plan.consequent_term[plan.merge_starts], terms[starts])
+                mask = sum(1 << int(c) for c in contributions)
+            weights = None if plan.consequent_weight is None else plan.consequent_weight[selected]
+            outputs.append((mask, np.searchsorted(rules, plan.consequent_rule[selected]), starts, weights))
+        cell = Cell(rules, self._and_atoms[:, rules], outputs)
+        if len(self._cells.cache) < CELL_MAX_CACHED:
+            self._cells.cache[code] = cell
+        return cell
+
+    def _by_cells(self, x: FloatArray, plans: list[_OutputPlan]) -> dict[str, FloatArray] | None:
+        """Crisp outputs (n,) of clipped inputs ``x`` (n, n_inputs), grouped by input cell; None
+        if the points are too scattered over the cells for groups to pay."""
+        assert self._cells is not None
+        n = x.shape[0]
+        codes = self._cells.locate(x)
+        order = np.argsort(codes, kind="stable")
+        ordered = codes[order]
+        starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]])
+        if starts.size * CELL_MIN_GROUP > n:
+            return None
+        stops = np.r_[starts[1:], n]
+        out = {p.variable.name: np.full(n, math.nan) for p in plans}
+        for code, start, stop in zip(ordered[starts].tolist(), starts.tolist(), stops.tolist(), strict=True):
+            cell = self._cell(code)
+            if not cell.rules.size:
+                continue  # no rule can fire: the default
+            cost = self._n_columns + cell.rules.size
+            for plan, (mask, _, _, _) in zip(plans, cell.outputs, strict=True):
+                cost += self._subplan(plan, mask).per_point_cost if mask else 0
+            step = max(1, MEMORY_BUDGET // cost)
+            group = order[start:stop]
+            for first in range(0, group.size, step):
+                rows = group[first : first + step]
+                mu = self._input_terms(x[rows].take(self._input_sources, axis=1))
+                if self._pads:
+                    mu = np.concatenate([mu, np.ones((rows.size, 1)), np.zeros((rows.size, 1))], axis=1)
+                firing = mu.take(cell.atoms[0], axis=1)
+                for column in cell.atoms[1:]:
+                    firing = self.conjunction.function(firing, mu.take(column, axis=1))
+                for plan, (mask, positions, term_starts, weights) in zip(plans, cell.outputs, strict=True):
+                    if not mask:
+                        continue
+                    act = firing.take(positions, axis=1)
+                    if weights is not None:
+                        act *= weights
+                    levels = np.maximum.reduceat(act, term_starts, axis=1) if term_starts.size < act.shape[1] else act
+                    out[plan.variable.name][rows] = self._integrate_exact(self._subplan(plan, mask), levels)
+        for plan in plans:
+            default = plan.variable.default
+            if not math.isnan(default):
+                value = out[plan.variable.name]
+                value[np.isnan(value)] = default
+        return out
+
+    @staticmethod
+    def _integrate_exact(plan: _OutputPlan, levels: FloatArray) -> FloatArray:
+        """The exact defuzzified values (n,) at the levels (n, C) of an exact plan's contributions."""
+        if plan.staircase is not None:
+            area, moment = staircase_totals(plan.staircase, levels)
+            empty = area <= 0.0
+            area[empty] = np.nan
+            moment /= area
+            return moment
+        assert plan.exact is not None  # only exact plans come here
+        return plan.defuzzifier.exact(integrate_exact(plan.exact, levels, plan.function))
 
     @staticmethod
     def _term_activation(plan: _OutputPlan, act: FloatArray) -> FloatArray:
@@ -865,6 +971,19 @@ class MamdaniSystem:
         if has_nan:
             x = np.where(np.isnan(x), self._lows, x)
         n = x.shape[0]
+        if (
+            not details
+            and self._cells is not None
+            and n >= CELL_MIN_POINTS
+            and all(p.exact is not None and p.merge_starts is not None for p in plans)
+        ):
+            by_cells = self._by_cells(x, plans)
+            if by_cells is not None:
+                for name, value in by_cells.items():
+                    if nan_rows is not None:
+                        value[nan_rows] = math.nan
+                    by_cells[name] = value.reshape(shape)
+                return by_cells
         cost = self._cost if plans is self._default_plans else max(p.per_point_cost for p in plans)
         chunk = max(1, MEMORY_BUDGET // max(cost, 1))
         if n <= chunk and not details and nan_rows is None:

@@ -9,7 +9,10 @@ Three schemes, chosen by a string:
     (where a term reaches a rule's activation level) and crossings of two terms.
     The engine computes those breakpoints per input point, sorts them, and
     integrates each piece with a Gauss-Legendre rule of high enough degree to be
-    exact.  No sampling: the centroid is right to rounding (about 1e-15).
+    exact.  No sampling: the centroid is right to rounding (about 1e-15).  The
+    common case (min implication, max aggregation, centroid) needs no sorting: the
+    maximum of clipped lines is a telescoping sum of clipped lines, each integrated
+    in closed form (:class:`StaircasePlan`).
     Otherwise ``exact`` is a vectorized adaptive Gauss-Legendre quadrature whose
     tolerance gives centroids accurate to about 1e-11 of the output range.
 ``linspace:N``
@@ -552,6 +555,178 @@ def integrate_exact(plan: ExactPlan, levels: FloatArray, function: AggregatedFun
         moment = (weighted * nodes).sum(axis=-1) * width
         return ExactPieces(left, right, plan.degree, None, None, function, levels, plan.gauss_nodes.size, area, moment)
     return ExactPieces(left, right, 1, f_left, f_right, function, levels, plan.gauss_nodes.size)
+
+
+# --------------------------------------------------------------------------------------
+# Min implication, max aggregation, centroid: area and moment without sorting.
+# --------------------------------------------------------------------------------------
+
+
+@dataclass
+class StaircasePlan:
+    """The exact ``∫ f`` and ``∫ x f`` of ``f = max_c min(h_c, T_c(x))`` for piecewise-linear
+    terms, without sorting breakpoints (see :func:`staircase_totals`).
+
+    Between consecutive fixed breakpoints (vertices and crossings of two terms) every term
+    is linear and the terms keep their order.  With the lines on an interval ordered from the
+    top, ``L_1 >= L_2 >= ...``, and ``M_j = max(h_1, ..., h_j)``, the maximum is a telescoping
+    sum of clipped lines, ``f = sum_j [min(M_j, L_j) - min(M_{j-1}, L_j)]`` (``M_0 = 0``), and
+    each clipped line integrates in closed form.  Every entry of the sum is one clipped line
+    at one level: ``entries`` of them in all.
+
+    Attributes
+    ----------
+    first : ndarray of int, shape (I,)
+        The contribution on top in each interval that any term covers.
+    steps : list of (ndarray of int, ndarray of int)
+        For the j-th line from the top (j = 2, 3, ...): the positions, among the intervals
+        with j - 1 lines, of those that have a j-th, and that line's contribution.
+    low, high, width, half_moment, k, base, drift, sign : ndarray, shape (E,)
+        Per entry: the line's smaller and larger end value, the interval's width ``W`` and
+        ``W (p + q) / 2``, ``W / (2 (high - low))`` (0 for a flat line), the end where the line
+        is lowest, ``±2k/3`` towards the other end, and +1 or -1 in the sum.
+    """
+
+    first: IntArray
+    steps: list[tuple[IntArray, IntArray]]
+    low: FloatArray
+    high: FloatArray
+    width: FloatArray
+    half_moment: FloatArray
+    k: FloatArray
+    base: FloatArray
+    drift: FloatArray
+    sign: FloatArray
+
+    @property
+    def entries(self) -> int:
+        """Clipped lines integrated per point."""
+        return int(self.sign.size)
+
+
+def plan_staircase(
+    contribution_terms: list[int], segments_of_term: dict[int, list[Segment]], fixed: FloatArray
+) -> StaircasePlan:
+    """Plan :func:`staircase_totals` (min implication, max aggregation, linear pieces).
+
+    Parameters
+    ----------
+    contribution_terms
+        Output-term index of each contribution ``c`` (distinct terms: merged under max).
+    segments_of_term
+        Linear pieces of every output term used, within the universe.
+    fixed : ndarray, shape (F,)
+        Sorted breakpoints that include the universe's ends, every vertex inside and every
+        crossing of two pieces (:attr:`ExactPlan.fixed` for min implication).
+    """
+    low_end, high_end = float(fixed[0]), float(fixed[-1])
+    # Lines per interval, from the top: (contribution, value at p, value at q).
+    per_interval: list[list[tuple[int, float, float]]] = []
+    bounds: list[tuple[float, float]] = []
+    for p, q in itertools.pairwise(fixed.tolist()):
+        if not q > p:
+            continue
+        lines = []
+        for c, t in enumerate(contribution_terms):
+            for s in segments_of_term[t]:
+                if s.x0 <= p and q <= s.x1:  # every vertex is a breakpoint: one piece covers it
+                    u = s.y0 if p == s.x0 else s.at(p)
+                    w = s.y1 if q == s.x1 else s.at(q)
+                    if u > 0.0 or w > 0.0:
+                        lines.append((c, u, w))
+                    break
+        if lines:
+            # No two lines cross inside: their order at the middle holds throughout.
+            lines.sort(key=lambda line: -(line[1] + line[2]))
+            per_interval.append(lines)
+            bounds.append((p, q))
+
+    entries: list[tuple[float, float, float, float, float]] = []  # (p, q, u, w, sign)
+    at_depth = list(range(len(per_interval)))  # intervals with >= j lines, j = 1 first
+    first = [per_interval[i][0][0] for i in at_depth]
+    plus = [[(i, 0) for i in at_depth]]
+    minus: list[list[tuple[int, int]]] = []
+    steps: list[tuple[IntArray, IntArray]] = []
+    depth = 1
+    while True:
+        deeper = [i for i in at_depth if len(per_interval[i]) > depth]
+        if not deeper:
+            break
+        where = {i: k for k, i in enumerate(at_depth)}
+        steps.append(
+            (
+                np.array([where[i] for i in deeper], dtype=np.intp),
+                np.array([per_interval[i][depth][0] for i in deeper], dtype=np.intp),
+            )
+        )
+        plus.append([(i, depth) for i in deeper])
+        minus.append([(i, depth) for i in deeper])
+        at_depth = deeper
+        depth += 1
+    for group, sign in [(g, 1.0) for g in plus] + [(g, -1.0) for g in minus]:
+        for i, j in group:
+            p, q = bounds[i]
+            _, u, w = per_interval[i][j]
+            entries.append((p, q, u, w, sign))
+
+    if not entries:  # no term is non-zero inside the universe
+        entries.append((low_end, high_end, 0.0, 0.0, 1.0))
+        first = [0]
+    p_, q_, u_, w_, sign_ = (np.array(column, dtype=np.float64) for column in zip(*entries, strict=True))
+    width = q_ - p_
+    low, high = np.minimum(u_, w_), np.maximum(u_, w_)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        k = np.where(high > low, width / (2.0 * (high - low)), 0.0)
+    steep = ~np.isfinite(k)  # a rise below ~1e-308 over the interval: flat to far below rounding
+    low = np.where(steep, high, low)
+    k = np.where(steep, 0.0, k)
+    rising = u_ < w_
+    return StaircasePlan(
+        first=np.array(first, dtype=np.intp),
+        steps=steps,
+        low=low,
+        high=high,
+        width=width,
+        half_moment=0.5 * width * (p_ + q_),
+        k=k,
+        base=np.where(rising, p_, q_),
+        drift=np.where(rising, 2.0 / 3.0, -2.0 / 3.0) * k,
+        sign=sign_,
+    )
+
+
+def staircase_totals(plan: StaircasePlan, levels: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``(∫ f, ∫ x f)`` per row, shape (n,) each, for the activation levels (n, C).
+
+    One entry of the telescoping sum is ``∫ min(c, L)`` over an interval on which ``L`` is a
+    line from ``low`` to ``high``.  With ``m = min(c, high)`` and ``d = max(m - low, 0)`` it is
+    ``m W`` less the triangle between the line and ``m`` where the line is below it, of area
+    ``k d^2`` and centroid ``2 k d / 3`` from the line's low end; every quantity is a product
+    of non-negative factors, so tiny levels keep their relative accuracy.
+    """
+    tops = [levels.take(plan.first, axis=1)]
+    below = []
+    for previous, contribution in plan.steps:
+        under = tops[-1].take(previous, axis=1)
+        below.append(under)
+        tops.append(np.maximum(under, levels.take(contribution, axis=1)))
+    c = np.concatenate(tops + below, axis=1) if len(tops) > 1 else tops[0]
+    m = np.minimum(c, plan.high)
+    d = m - plan.low
+    np.maximum(d, 0.0, out=d)
+    deficit = d * d
+    deficit *= plan.k
+    arm = d
+    arm *= plan.drift
+    arm += plan.base
+    arm *= deficit
+    area_terms = m * plan.width
+    area_terms -= deficit
+    m *= plan.half_moment
+    m -= arm
+    area: FloatArray = area_terms @ plan.sign
+    moment: FloatArray = m @ plan.sign
+    return area, moment
 
 
 # --------------------------------------------------------------------------------------

@@ -49,11 +49,18 @@ class _InputTerm:
 
 
 def _degree(term: _InputTerm, x: float) -> float:
-    """The piecewise-linear membership at ``x``, for ``x`` strictly inside the support."""
+    """The piecewise-linear membership at ``x``, for ``x`` strictly inside the support.
+
+    Measured from the lower end of the piece, as the vectorized ramps are: near a foot the
+    degree keeps its relative accuracy (from the other end, ``1 - (x - x0) / w`` cancels).
+    """
     xs, ys = term.xs, term.ys
     k = bisect.bisect_right(xs, x) - 1
     x0, x1 = xs[k], xs[k + 1]
-    return ys[k] + (x - x0) / (x1 - x0) * (ys[k + 1] - ys[k])
+    y0, y1 = ys[k], ys[k + 1]
+    if y1 < y0:
+        return y1 + (x1 - x) / (x1 - x0) * (y0 - y1)
+    return y0 + (x - x0) / (x1 - x0) * (y1 - y0)
 
 
 @dataclass(frozen=True)

@@ -19,8 +19,9 @@ from fuzzyslide import (
     Rule,
     Triangle,
 )
+from fuzzyslide.membership import MembershipFunction
 from fuzzyslide.paper import paper_system
-from tests.strategies import conjunctive_systems, two_input_systems
+from tests.strategies import conjunctive_systems, piecewise_terms, two_input_systems
 
 ROUNDING = 1e-12
 """Two evaluations of the same exact arithmetic in different batch layouts."""
@@ -353,3 +354,107 @@ def test_grouped_exact_path_equals_the_dense_one(system: MamdaniSystem, seed: in
         grouped = system.evaluate(points)["z"]
         dense = np.concatenate([system.evaluate(points[k : k + small])["z"] for k in range(0, len(points), small)])
     np.testing.assert_allclose(grouped, dense, atol=ROUNDING, equal_nan=True)
+
+
+STAIRCASE_AGREEMENT = 1e-12
+"""Two exact integrations of the same set in different orders of operations: the sort-free
+staircase sum against the sorted breakpoints, relative to the set's own area (so tiny levels
+are held to the same relative accuracy as large ones)."""
+
+LEVELS = st.sampled_from([0.0, 1.0, 0.5]) | st.floats(1e-300, 1.0)
+"""Activation levels: zero, full, and normal floats down to 1e-300."""
+
+
+@given(
+    st.lists(piecewise_terms(), min_size=1, max_size=6),
+    st.data(),
+)
+def test_staircase_totals_equal_the_sorted_breakpoint_integration(
+    terms: list[MembershipFunction], data: st.DataObject
+) -> None:
+    """Min implication, max aggregation: the sort-free closed form (StaircasePlan) against the
+    general sorted-breakpoint integration, on random terms (vertical sides included)."""
+    from fuzzyslide.integration import integrate_exact, staircase_totals
+
+    x = InputVariable("x", -1, 1, {"any": Triangle(-3, 0, 3)})
+    z = OutputVariable("z", -1, 1, {f"C{i}": f for i, f in enumerate(terms)})
+    system = MamdaniSystem([x], [z], [f"if x is any then z is C{i}" for i in range(len(terms))])
+    plan = system._default_plans[0]
+    assert plan.staircase is not None and plan.exact is not None
+    levels = np.array(
+        data.draw(st.lists(st.lists(LEVELS, min_size=len(terms), max_size=len(terms)), min_size=1, max_size=8))
+    )
+    area, moment = staircase_totals(plan.staircase, levels)
+    expected_area, expected_moment = integrate_exact(plan.exact, levels, plan.function).totals()
+    scale = np.maximum(expected_area, 0.0)
+    assert np.all(np.abs(area - expected_area) <= STAIRCASE_AGREEMENT * scale)
+    assert np.all(np.abs(moment - expected_moment) <= STAIRCASE_AGREEMENT * scale)  # |x| <= 1 on the universe
+
+
+def test_a_degree_near_a_foot_keeps_its_relative_accuracy_on_the_scalar_path() -> None:
+    """y = 0 is 3.6e-262 inside the foot of B: the degree is 3.6e-262 / (1 + 3.6e-262), not 0.
+    Clipped that low, the left-shouldered output term is a slab of width 0.2 (centroid 0.1);
+    the scalar path once measured the degree from the far vertex, got 0 and no rule fired."""
+    foot = 3.6241915885520126e-262
+    x = InputVariable("x", -1, 1, {"A": Triangle(-0.5, 0.0, 0.5)})
+    y = InputVariable("y", -1, 1, {"B": Triangle(-1.5, -1.0, foot)})
+    z = OutputVariable("z", -1, 1, {"C": Triangle(0.0, 0.0, 0.2)})
+    system = MamdaniSystem([x, y], [z], ["if x is A and y is B then z is C"])
+    assert system._scalar is not None
+    assert float(system.evaluate({"x": 0.0, "y": 0.0})["z"]) == pytest.approx(0.1, abs=ROUNDING)
+    assert system.evaluate(np.array([[0.0, 0.0]]))["z"][0] == pytest.approx(0.1, abs=ROUNDING)
+
+
+def _support_ends(system: MamdaniSystem, index: int) -> list[float]:
+    from fuzzyslide.cells import support
+
+    v = system.inputs[index]
+    return [e for _, f in v.terms for e in support(f) if v.low <= e <= v.high]
+
+
+@given(conjunctive_systems(), st.integers(0, 2**32 - 1))
+def test_batches_grouped_by_input_cell_equal_the_dense_path(system: MamdaniSystem, seed: int) -> None:
+    """Large batches of AND rules are grouped by the cells of the input terms' supports
+    (fuzzyslide.cells); the points include the supports' ends themselves, NaN and clipped ones.
+    Min implication integrates by StaircasePlan, product by sorted breakpoints."""
+    from unittest import mock
+
+    from fuzzyslide import engine
+
+    rng = np.random.default_rng(seed)
+    n = engine.CELL_MIN_POINTS
+    points = rng.uniform(-1.2, 1.2, (n, 2))
+    ends_x, ends_y = _support_ends(system, 0), _support_ends(system, 1)
+    for column, ends in ((0, ends_x), (1, ends_y)):
+        if ends:
+            on_end = rng.random(n) < 0.3
+            points[on_end, column] = rng.choice(ends, on_end.sum())
+    points[:3] = [[math.nan, 0.0], [0.0, math.nan], [2.0, -2.0]]
+    with mock.patch.object(engine, "CELL_MIN_GROUP", 1):
+        cells = system.evaluate(points)["z"]
+    with mock.patch.object(engine, "CELL_MIN_POINTS", 10 * n):
+        dense = system.evaluate(points)["z"]
+    np.testing.assert_allclose(cells, dense, atol=ROUNDING, equal_nan=True)
+
+
+def test_the_paper_system_takes_the_cell_path_for_large_batches() -> None:
+    """The 121-rule table is what the cell path is for: check it is taken, not silently skipped."""
+    from unittest import mock
+
+    from fuzzyslide import engine
+
+    system = paper_system()
+    grid = np.linspace(-1, 1, 201)
+    x, y = np.meshgrid(grid, grid, indexing="ij")
+    returned = []
+
+    def spy(self: MamdaniSystem, *args: object) -> object:
+        returned.append(original(self, *args))
+        return returned[-1]
+
+    original = MamdaniSystem._by_cells
+    with mock.patch.object(MamdaniSystem, "_by_cells", spy):
+        value = system.evaluate({"s": x, "ds": y})["u"]
+    assert len(returned) == 1 and returned[0] is not None
+    with mock.patch.object(engine, "CELL_MIN_POINTS", 10**9):
+        np.testing.assert_allclose(value, system.evaluate({"s": x, "ds": y})["u"], atol=ROUNDING)
