@@ -19,6 +19,7 @@ actuator commands with a mapping (eq. 18); :func:`sign_of_b_tilde`,
 
 from __future__ import annotations
 
+import math
 import os
 import tomllib
 from collections.abc import Callable, Sequence
@@ -199,6 +200,8 @@ class FuzzySlidingModeController:
             kp, ki, derivative=derivative, time_constant=time_constant, error_filter=error_filter, size=size
         )
         self.size = size
+        self._point_map: object = self.map
+        self._point: Callable[[float, float], float] = _point_function(self.map, self.output)
         self.reset()
 
     def reset(self) -> None:
@@ -220,7 +223,9 @@ class FuzzySlidingModeController:
             self.s_bar = s_bar = min(max(self.gs * s, lo), hi)
             lo, hi = self.ds_range
             self.ds_bar = ds_bar = min(max(self.gds * ds, lo), hi)
-            self.u_bar = float(self.map.evaluate({self.s_name: s_bar, self.ds_name: ds_bar})[self.output])
+            if self._point_map is not self.map:  # (re)bind the map's plain-float evaluation
+                self._point_map, self._point = self.map, _point_function(self.map, self.output)
+            self.u_bar = self._point(s_bar, ds_bar)
             u_scalar = self.gu * self.u_bar
             if self.saturation is not None:
                 u_scalar = min(max(u_scalar, -self.saturation), self.saturation)
@@ -304,6 +309,18 @@ class FuzzySlidingModeController:
             raise RuleBaseError(str(path), [("", str(exc))]) from None
 
 
+def _point_function(fuzzy_map: MamdaniSystem | LookupTable, output: str) -> Callable[[float, float], float]:
+    """``f(s̄, ds̄) -> ū`` in plain floats: the map's one-point path without the dictionaries
+    and 0-d arrays of ``evaluate`` (the same arithmetic, so the same value)."""
+    if isinstance(fuzzy_map, LookupTable):
+        return fuzzy_map._scalar
+    plan = fuzzy_map._scalar
+    if plan is not None:
+        return lambda s_bar, ds_bar: plan.evaluate([s_bar, ds_bar])[output]
+    s_name, ds_name = fuzzy_map.input_names
+    return lambda s_bar, ds_bar: float(fuzzy_map.evaluate({s_name: s_bar, ds_name: ds_bar})[output])
+
+
 Mapping = Callable[[FloatArray, FloatArray], FloatArray]
 """``mapping(u, s) -> commands``: channel outputs ``g_u ū_i`` and surfaces ``s_i``, both (..., m), to commands."""
 
@@ -317,11 +334,16 @@ def sign_of_b_tilde(coupling: ArrayLike) -> Mapping:
     DDMR application.
     """
     matrix = np.asarray(coupling, dtype=np.float64)
+    columns = matrix.T.tolist()
 
     def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
         result: FloatArray = np.abs(u) * np.sign(s @ matrix)
         return result
 
+    def scalar(u: list[float], s: list[float]) -> list[float]:
+        return [abs(ui) * _sign(_dot(s, column)) for ui, column in zip(u, columns, strict=True)]
+
+    mapping.scalar = scalar  # type: ignore[attr-defined]
     return mapping
 
 
@@ -330,11 +352,16 @@ def literal_eq18(coupling: ArrayLike) -> Mapping:
     near zero both signs follow the other, so one actuator can never reverse (NOTES.md).
     Kept so that the failure can be shown."""
     matrix = np.asarray(coupling, dtype=np.float64)
+    columns = matrix.T.tolist()
 
     def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
         result: FloatArray = u * np.sign(s @ matrix)
         return result
 
+    def scalar(u: list[float], s: list[float]) -> list[float]:
+        return [ui * _sign(_dot(s, column)) for ui, column in zip(u, columns, strict=True)]
+
+    mapping.scalar = scalar  # type: ignore[attr-defined]
     return mapping
 
 
@@ -345,12 +372,32 @@ def decoupled(mixing: ArrayLike) -> Mapping:
     ``mixing = [[0.5, 0.5], [0.5, -0.5]]``.
     """
     matrix = np.asarray(mixing, dtype=np.float64)
+    rows = matrix.tolist()
 
     def mapping(u: FloatArray, s: FloatArray) -> FloatArray:
         result: FloatArray = u @ matrix.T
         return result
 
+    def scalar(u: list[float], s: list[float]) -> list[float]:
+        return [_dot(u, row) for row in rows]
+
+    mapping.scalar = scalar  # type: ignore[attr-defined]
     return mapping
+
+
+def _dot(a: list[float], b: list[float]) -> float:
+    """``a @ b`` for plain floats, summed in order."""
+    total = 0.0
+    for x, y in zip(a, b, strict=True):
+        total += x * y
+    return total
+
+
+def _sign(x: float) -> float:
+    """``np.sign`` for a float: -1, 0 or 1, NaN for NaN."""
+    if x != x:
+        return math.nan
+    return float((x > 0.0) - (x < 0.0))
 
 
 @dataclass
@@ -380,7 +427,15 @@ class DecentralizedFSMC:
         """Errors of shape (..., m) in, commands of shape (..., m) out."""
         e = np.asarray(errors, dtype=np.float64)
         if e.ndim == 1:  # one instance: the channels step in plain floats
-            u = np.array([c.step(value, dt=dt) for value, c in zip(e.tolist(), self.channels, strict=True)])
+            outputs = [c.step(value, dt=dt) for value, c in zip(e.tolist(), self.channels, strict=True)]
+            scalar = getattr(self.mapping, "scalar", None)  # the mappings above have a plain-float twin
+            if scalar is not None and all(type(v) is float for v in outputs):
+                commands_list = scalar(outputs, [c.s for c in self.channels])
+                if self.saturation is not None:
+                    limit = self.saturation
+                    commands_list = [min(max(v, -limit), limit) for v in commands_list]
+                return np.array(commands_list)
+            u = np.array(outputs)
             s = np.array([c.s for c in self.channels])
         else:
             u = np.stack([c.step(e[..., k], dt=dt) for k, c in enumerate(self.channels)], axis=-1)

@@ -106,7 +106,8 @@ def simulate(
         ``propagate(t, x, u, Ts) -> x(t + Ts)`` with ``u`` held: a plant-specific integrator
         used instead of the built-in RK4 substeps (for example one written for plain floats,
         which for a single small plant is many times faster than numpy).  ``plant``,
-        ``substeps`` and ``input_disturbance`` are then the propagator's business.
+        ``substeps`` and ``input_disturbance`` are then the propagator's business, and so
+        are numpy's floating-point warnings (a non-finite result is still checked here).
 
     Raises
     ------
@@ -144,11 +145,11 @@ def simulate(
             if name not in logged:
                 logged[name] = np.empty((steps, *value.shape))
             logged[name][k] = value
-        with np.errstate(over="ignore", invalid="ignore"):  # checked just below, with the time
-            if propagate is not None:
-                x = np.asarray(propagate(t, x, u, sample_time), dtype=np.float64)
-            else:
-                assert plant is not None  # checked on entry
+        if propagate is not None:  # floating-point errors are the propagator's to silence
+            x = np.asarray(propagate(t, x, u, sample_time), dtype=np.float64)
+        else:
+            assert plant is not None  # checked on entry
+            with np.errstate(over="ignore", invalid="ignore"):  # checked just below, with the time
                 for j in range(substeps):
                     tj = t + j * h
                     applied = u

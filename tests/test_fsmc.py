@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -133,3 +135,17 @@ def test_controller_file(tmp_path) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(RuleBaseError) as info:
         FuzzySlidingModeController.from_file(path)
     assert "ki: missing key 'ki'" in str(info.value) and "colour: unknown key" in str(info.value)
+
+
+@given(
+    st.lists(st.floats(-10, 10) | st.just(0.0) | st.just(math.nan), min_size=2, max_size=2),
+    st.lists(st.floats(-10, 10) | st.just(0.0), min_size=2, max_size=2),
+)
+def test_plain_float_twins_of_the_mappings_equal_the_array_mappings(u: list[float], s: list[float]) -> None:
+    """DecentralizedFSMC steps one instance in floats with each mapping's ``scalar`` twin."""
+    from fuzzyslide.fsmc import decoupled, literal_eq18, sign_of_b_tilde
+
+    coupling = [[0.7, -0.2], [0.3, 0.9]]
+    for mapping in (sign_of_b_tilde(coupling), literal_eq18(coupling), decoupled([[0.5, 0.5], [0.5, -0.5]])):
+        expected = mapping(np.array(u), np.array(s))
+        np.testing.assert_array_equal(mapping.scalar(u, s), expected)  # type: ignore[attr-defined]

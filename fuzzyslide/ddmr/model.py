@@ -6,6 +6,7 @@ work on any leading batch axes (``X`` of shape (..., 5)).
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -69,6 +70,8 @@ class RobotParameters:
         return self.wheel_radius * (right + left) / 2, self.wheel_radius * (right - left) / self.track
 
 
+_sin, _cos = math.sin, math.cos
+
 TimeTerms = tuple[float, ...]
 """The factors of eq. (23) and of the reference robot that depend on time alone (see :func:`time_terms`)."""
 
@@ -81,21 +84,22 @@ def time_terms(t: float, *, uncertain: bool = True) -> TimeTerms:
     eq. (23): ``50 t, 5 t, 0.02 cos 10t, 1 + 0.5 sin 100t, 0.04 sin 2t, 0.04 sin 0.1t,
     0.02 sin t, 1 - 0.4 cos 80t, 1 + 0.02 sin 100t``.
     """
-    theta_r = REFERENCE_START[2] + 0.8 * math.sin(t)  # θ_r(t) = π/3 + 0.8 sin t
-    reference = (REFERENCE_SPEED * math.cos(theta_r), REFERENCE_SPEED * math.sin(theta_r))
+    sin, cos = _sin, _cos  # local names: ten calls per RK4 stage time
+    theta_r = REFERENCE_START[2] + 0.8 * sin(t)  # θ_r(t) = π/3 + 0.8 sin t
+    reference = (REFERENCE_SPEED * cos(theta_r), REFERENCE_SPEED * sin(theta_r))
     if not uncertain:
         return reference
-    sin100 = math.sin(100 * t)
+    sin100 = sin(100 * t)
     return (
         *reference,
         50 * t,
         5 * t,
-        0.02 * math.cos(10 * t),
+        0.02 * cos(10 * t),
         1 + 0.5 * sin100,
-        0.04 * math.sin(2 * t),
-        0.04 * math.sin(0.1 * t),
-        0.02 * math.sin(t),
-        1 - 0.4 * math.cos(80 * t),
+        0.04 * sin(2 * t),
+        0.04 * sin(0.1 * t),
+        0.02 * sin(t),
+        1 - 0.4 * cos(80 * t),
         1 + 0.02 * sin100,
     )
 
@@ -121,49 +125,48 @@ def _constants(p: RobotParameters) -> _Constants:
     )
 
 
-def _rates(
-    tt: TimeTerms,
-    x1: Any,
-    x2: Any,
-    x3: Any,
-    x4: Any,
-    x5: Any,
-    tau_r: Any,
-    tau_l: Any,
-    c: _Constants,
-    uncertain: bool,
-    matrix_g2: bool,
-    sin: Callable[[Any], Any],
-    cos: Callable[[Any], Any],
-) -> tuple[Any, Any, Any, Any, Any]:
+Rates = Callable[[TimeTerms, Any, Any, Any, Any, Any, Any, Any], tuple[Any, Any, Any, Any, Any]]
+"""``rates(time_terms, x, y, θ, Ω_R, Ω_L, τ_R, τ_L) -> (ẋ, ẏ, θ̇, Ω̇_R, Ω̇_L)``."""
+
+
+def _rates_function(
+    c: _Constants, uncertain: bool, matrix_g2: bool, sin: Callable[[Any], Any], cos: Callable[[Any], Any]
+) -> Rates:
     """The right-hand side, component by component: the same code for floats (``math``) and
-    arrays (``numpy``).  Returns (ẋ, ẏ, θ̇, Ω̇_R, Ω̇_L)."""
+    arrays (``numpy``).  The coefficients and options are bound once: an RK4 step calls it four
+    times, and passing and unpacking them on every call cost a few percent of a run."""
     f_own, f_other, g00, g01, g10, g11, half_r, r_over_l = c
-    f1 = f_own * x4 + f_other * x5
-    f2 = f_other * x4 + f_own * x5
-    v = half_r * (x4 + x5)
-    w = r_over_l * (x4 - x5)
-    if not uncertain:
-        return v * cos(x3), v * sin(x3), w, f1 + g00 * tau_r + g01 * tau_l, f2 + g10 * tau_r + g11 * tau_l
-    _, _, t50, t5, a10, b100, a2, a01, a1, b80, c100 = tt
-    f1 = f1 * (a10 * sin(4 * x1) - 0.06 * sin(20 * x2) + b100)
-    f2 = f2 * (1 - a2 * x2 + 0.3 * sin(t50 * x4))
-    d1 = a10 - 0.06 * sin(20 * x3) + b100
-    d2 = 1 - a01 * x4 + 0.3 * cos(t50 * x5)
-    if matrix_g2:  # Ḡ2 (I + diag(d1, d2)): each wheel's torque column scaled
-        acc_r = g00 * d1 * tau_r + g01 * d2 * tau_l
-        acc_l = g10 * d1 * tau_r + g11 * d2 * tau_l
-    else:  # element by element: only the diagonal entries perturbed
-        acc_r = g00 * d1 * tau_r + g01 * tau_l
-        acc_l = g10 * tau_r + g11 * d2 * tau_l
-    # ΔG1 multiplies Ḡ1 element by element (NOTES.md).
-    return (
-        v * cos(x3) * (a1 * x3 + b80),
-        v * sin(x3) * (1 - 0.2 * cos(t5 * x2)),
-        w * c100,
-        f1 + acc_r,
-        f2 + acc_l,
-    )
+
+    def rates(
+        tt: TimeTerms, x1: Any, x2: Any, x3: Any, x4: Any, x5: Any, tau_r: Any, tau_l: Any
+    ) -> tuple[Any, Any, Any, Any, Any]:
+        f1 = f_own * x4 + f_other * x5
+        f2 = f_other * x4 + f_own * x5
+        v = half_r * (x4 + x5)
+        w = r_over_l * (x4 - x5)
+        if not uncertain:
+            return v * cos(x3), v * sin(x3), w, f1 + g00 * tau_r + g01 * tau_l, f2 + g10 * tau_r + g11 * tau_l
+        _, _, t50, t5, a10, b100, a2, a01, a1, b80, c100 = tt
+        f1 = f1 * (a10 * sin(4 * x1) - 0.06 * sin(20 * x2) + b100)
+        f2 = f2 * (1 - a2 * x2 + 0.3 * sin(t50 * x4))
+        d1 = a10 - 0.06 * sin(20 * x3) + b100
+        d2 = 1 - a01 * x4 + 0.3 * cos(t50 * x5)
+        if matrix_g2:  # Ḡ2 (I + diag(d1, d2)): each wheel's torque column scaled
+            acc_r = g00 * d1 * tau_r + g01 * d2 * tau_l
+            acc_l = g10 * d1 * tau_r + g11 * d2 * tau_l
+        else:  # element by element: only the diagonal entries perturbed
+            acc_r = g00 * d1 * tau_r + g01 * tau_l
+            acc_l = g10 * tau_r + g11 * d2 * tau_l
+        # ΔG1 multiplies Ḡ1 element by element (NOTES.md).
+        return (
+            v * cos(x3) * (a1 * x3 + b80),
+            v * sin(x3) * (1 - 0.2 * cos(t5 * x2)),
+            w * c100,
+            f1 + acc_r,
+            f2 + acc_l,
+        )
+
+    return rates
 
 
 def dynamics(
@@ -192,7 +195,7 @@ def dynamics(
     _check_g2_form(g2_form)
     x = np.asarray(state, dtype=np.float64)
     u = np.asarray(torque, dtype=np.float64)
-    rates = _rates(
+    rates = _rates_function(_constants(parameters), uncertain, g2_form == "matrix", np.sin, np.cos)(
         time_terms(t, uncertain=uncertain),
         x[..., 0],
         x[..., 1],
@@ -201,11 +204,6 @@ def dynamics(
         x[..., 4],
         u[..., 0],
         u[..., 1],
-        _constants(parameters),
-        uncertain,
-        g2_form == "matrix",
-        np.sin,
-        np.cos,
     )
     return np.stack(np.broadcast_arrays(*rates), axis=-1)
 
@@ -254,7 +252,9 @@ class RobotPlant:
         self.matrix_g2 = g2_form == "matrix"
         self.disturbance = disturbance
         self.substeps = substeps
-        self._constants = _constants(parameters)
+        constants = _constants(parameters)
+        self._scalar_rates = _rates_function(constants, uncertain, self.matrix_g2, math.sin, math.cos)
+        self._array_rates = _rates_function(constants, uncertain, self.matrix_g2, np.sin, np.cos)
 
     def propagate(self, t: float, state: FloatArray, torque: FloatArray, sample_time: float) -> FloatArray:
         """The state at ``t + sample_time`` with ``torque`` held; shapes (7,) or (N, 7), (2,) or (N, 2)."""
@@ -265,46 +265,44 @@ class RobotPlant:
         if scalar:
             x1, x2, x3, x4, x5, xr, yr = state.tolist()
             tau_r, tau_l = (float(v) for v in torque)
-            sin: Callable[[Any], Any] = math.sin
-            cos: Callable[[Any], Any] = math.cos
+            rates = self._scalar_rates
         else:
             x1, x2, x3, x4, x5, xr, yr = (state[..., k] for k in range(7))
             tau_r, tau_l = torque[..., 0], torque[..., 1]
-            sin, cos = np.sin, np.cos
+            rates = self._array_rates
         h = sample_time / self.substeps
         half, sixth = 0.5 * h, h / 6.0
-        c, uncertain, matrix_g2, disturbance = self._constants, self.uncertain, self.matrix_g2, self.disturbance
-        try:
-            start = time_terms(t, uncertain=uncertain)
-            for j in range(self.substeps):
-                middle = time_terms(t + j * h + half, uncertain=uncertain)
-                end = time_terms(t + (j + 1) * h, uncertain=uncertain)
-                d = 0.0 if disturbance is None else disturbance(t + j * h)
-                ar, al = tau_r + d, tau_l + d
-                a1, a2, a3, a4, a5 = _rates(start, x1, x2, x3, x4, x5, ar, al, c, uncertain, matrix_g2, sin, cos)
-                b1, b2, b3, b4, b5 = _rates(
-                    middle, x1 + half * a1, x2 + half * a2, x3 + half * a3, x4 + half * a4, x5 + half * a5,
-                    ar, al, c, uncertain, matrix_g2, sin, cos,
-                )  # fmt: skip
-                c1, c2, c3, c4, c5 = _rates(
-                    middle, x1 + half * b1, x2 + half * b2, x3 + half * b3, x4 + half * b4, x5 + half * b5,
-                    ar, al, c, uncertain, matrix_g2, sin, cos,
-                )  # fmt: skip
-                d1, d2, d3, d4, d5 = _rates(
-                    end, x1 + h * c1, x2 + h * c2, x3 + h * c3, x4 + h * c4, x5 + h * c5,
-                    ar, al, c, uncertain, matrix_g2, sin, cos,
-                )  # fmt: skip
-                x1 = x1 + sixth * (a1 + 2.0 * (b1 + c1) + d1)
-                x2 = x2 + sixth * (a2 + 2.0 * (b2 + c2) + d2)
-                x3 = x3 + sixth * (a3 + 2.0 * (b3 + c3) + d3)
-                x4 = x4 + sixth * (a4 + 2.0 * (b4 + c4) + d4)
-                x5 = x5 + sixth * (a5 + 2.0 * (b5 + c5) + d5)
-                # The reference's rates depend on time alone: RK4 reduces to Simpson's rule.
-                xr = xr + sixth * (start[0] + 4.0 * middle[0] + end[0])
-                yr = yr + sixth * (start[1] + 4.0 * middle[1] + end[1])
-                start = end
-        except (ValueError, OverflowError):  # math.sin(inf) and the like: the one robot diverged
-            return np.full(7, math.nan)
+        uncertain, disturbance = self.uncertain, self.disturbance
+        # Floats raise on overflow (caught below); arrays of robots carry NaN rows, quietly.
+        with contextlib.nullcontext() if scalar else np.errstate(over="ignore", invalid="ignore"):
+            try:
+                start = time_terms(t, uncertain=uncertain)
+                for j in range(self.substeps):
+                    middle = time_terms(t + j * h + half, uncertain=uncertain)
+                    end = time_terms(t + (j + 1) * h, uncertain=uncertain)
+                    d = 0.0 if disturbance is None else disturbance(t + j * h)
+                    ar, al = tau_r + d, tau_l + d
+                    a1, a2, a3, a4, a5 = rates(start, x1, x2, x3, x4, x5, ar, al)
+                    b1, b2, b3, b4, b5 = rates(
+                        middle, x1 + half * a1, x2 + half * a2, x3 + half * a3, x4 + half * a4, x5 + half * a5, ar, al
+                    )
+                    c1, c2, c3, c4, c5 = rates(
+                        middle, x1 + half * b1, x2 + half * b2, x3 + half * b3, x4 + half * b4, x5 + half * b5, ar, al
+                    )
+                    d1, d2, d3, d4, d5 = rates(
+                        end, x1 + h * c1, x2 + h * c2, x3 + h * c3, x4 + h * c4, x5 + h * c5, ar, al
+                    )
+                    x1 = x1 + sixth * (a1 + 2.0 * (b1 + c1) + d1)
+                    x2 = x2 + sixth * (a2 + 2.0 * (b2 + c2) + d2)
+                    x3 = x3 + sixth * (a3 + 2.0 * (b3 + c3) + d3)
+                    x4 = x4 + sixth * (a4 + 2.0 * (b4 + c4) + d4)
+                    x5 = x5 + sixth * (a5 + 2.0 * (b5 + c5) + d5)
+                    # The reference's rates depend on time alone: RK4 reduces to Simpson's rule.
+                    xr = xr + sixth * (start[0] + 4.0 * middle[0] + end[0])
+                    yr = yr + sixth * (start[1] + 4.0 * middle[1] + end[1])
+                    start = end
+            except (ValueError, OverflowError):  # math.sin(inf) and the like: the one robot diverged
+                return np.full(7, math.nan)
         if scalar:
             return np.array([x1, x2, x3, x4, x5, xr, yr])
         return np.stack(np.broadcast_arrays(x1, x2, x3, x4, x5, xr, yr), axis=-1)

@@ -214,7 +214,13 @@ def run_scenario(
     else:
         raise ValueError(f"controller must be 'hdfsmc', 'pi' or 'smc', but got {controller!r}")
     disturbance = _disturbance(scenario)
-    plant = RobotPlant(p, uncertain=scenario.uncertain, g2_form=g2_form, disturbance=disturbance, substeps=substeps)
+    plant = RobotPlant(
+        p,
+        uncertain=scenario.uncertain,
+        g2_form=g2_form,
+        disturbance=disturbance if scenario.disturbance else None,  # none: no call per RK4 step
+        substeps=substeps,
+    )
     commanded: list[Any] = []
     applied: list[Any] = []
     gains_npc = PAPER_GAINS["npc"]
@@ -239,7 +245,7 @@ def run_scenario(
         errors = np.array([e_v, e_w]) if size is None else np.stack([e_v, e_w], axis=-1)
         torque: FloatArray = lower.step(errors, dt=sample_time)
         commanded.append((v_c, w_c))
-        applied.append(torque + disturbance(t))
+        applied.append(torque + disturbance(t) if scenario.disturbance else torque)
         return torque
 
     poses = np.asarray(ROBOT_START if initial_poses is None else initial_poses, dtype=np.float64)
