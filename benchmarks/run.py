@@ -246,7 +246,9 @@ def run(quick: bool, dry_run: bool, pin: bool) -> dict[str, Any]:
 
     report_lookup = _lookup_benchmarks(repeats, 10_000 if dry_run else 1_000_000, scalar_calls, dry_run)
     scalar_latency = {lib.name: results[lib.name]["scalar"].median for lib in libraries}
-    report_loop = _loop_benchmarks(1 if quick or dry_run else 3, dry_run, scalar_latency)
+    report_loop = _loop_benchmarks(
+        1 if quick or dry_run else 3, dry_run, scalar_latency, every_scenario=dry_run or not quick
+    )
     report_monte_carlo = _monte_carlo_benchmark(quick, dry_run, pin)
 
     reference = outputs[libraries[0].name]
@@ -273,23 +275,35 @@ LOOP_SCENARIO = "nominal"
 """The controller-in-the-loop scenario (the paper's Fig. 6), at the notes' timing."""
 
 
-def _loop_benchmarks(repeats: int, dry_run: bool, scalar_latency: dict[str, float]) -> dict[str, Any]:
+def _loop_benchmarks(
+    repeats: int, dry_run: bool, scalar_latency: dict[str, float], *, every_scenario: bool
+) -> dict[str, Any]:
     """One 20 s DDMR run in lookup and in inference mode; each peer's run projected.
 
     The projection replaces fuzzyslide's exact inference calls by the peer's measured scalar
-    latency: ``inference run - calls x our latency + calls x peer latency``.
+    latency: ``inference run - calls x our latency + calls x peer latency``.  With
+    ``every_scenario``, the other three scenarios are timed too (the uncertain ones cost more:
+    eq. (23)'s sines in every RK4 stage).
     """
-    from fuzzyslide.ddmr.scenarios import run_scenario
+    from fuzzyslide.ddmr.scenarios import SCENARIOS, run_scenario
 
     duration = 0.05 if dry_run else 20.0
-    runs: dict[str, list[float]] = {"lookup": [], "inference": []}
+    scenarios = list(SCENARIOS) if every_scenario else [LOOP_SCENARIO]
+    timings: dict[str, dict[str, list[float]]] = {name: {"lookup": [], "inference": []} for name in scenarios}
     for r in range(repeats):
-        for mode in runs:
-            print(f"\r  controller in the loop: {mode:<9} [{r + 1}/{repeats}]", end="", file=sys.stderr, flush=True)
-            start = time.perf_counter()
-            run_scenario(LOOP_SCENARIO, mode=mode, duration=duration)  # type: ignore[arg-type]
-            runs[mode].append(time.perf_counter() - start)
+        for name in scenarios:
+            for mode, seconds in timings[name].items():
+                print(
+                    f"\r  controller in the loop: {name:<9} {mode:<9} [{r + 1}/{repeats}]",
+                    end="",
+                    file=sys.stderr,
+                    flush=True,
+                )
+                start = time.perf_counter()
+                run_scenario(name, mode=mode, duration=duration)  # type: ignore[arg-type]
+                seconds.append(time.perf_counter() - start)
     print(file=sys.stderr)
+    runs = timings[LOOP_SCENARIO]
     calls = 2 * round(duration / 1e-3)  # two channels, one fuzzy map evaluation each per 1 ms sample
     inference = statistics.median(runs["inference"])
     ours = scalar_latency["fuzzyslide (exact)"]
@@ -299,6 +313,9 @@ def _loop_benchmarks(repeats: int, dry_run: bool, scalar_latency: dict[str, floa
         "duration_seconds": duration,
         "fuzzy_calls": calls,
         "seconds": {mode: statistics.median(values) for mode, values in runs.items()},
+        "scenario_seconds": {
+            name: {mode: statistics.median(values) for mode, values in modes.items()} for name, modes in timings.items()
+        },
         "projected_seconds": {
             name: rest + calls * latency
             for name, latency in scalar_latency.items()
@@ -454,6 +471,11 @@ def _format(report: dict[str, Any]) -> str:
         "",
         "- projected: the same run with each exact-inference call replaced by the peer's measured scalar latency.",
     ]
+    if len(loop["scenario_seconds"]) > 1:
+        lines += ["", "Every scenario, one run of the same length:", ""]
+        lines += ["| scenario | lookup (s) | inference (s) |", "|---|---:|---:|"]
+        for name, modes in loop["scenario_seconds"].items():
+            lines.append(f"| {name} | {modes['lookup']:.2f} | {modes['inference']:.2f} |")
     mc = report["monte_carlo"]
     lines += [
         "",

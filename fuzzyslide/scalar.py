@@ -10,9 +10,11 @@ plain floats instead, and only touches what is non-zero:
 1. each input's terms whose support contains the input (a partition has one or two);
 2. the rules all of whose propositions are among those terms (a rule table has at most
    four), found by dictionary lookup rather than by evaluating every rule;
-3. the output terms these rules activate, clipped (or scaled), and the exact centroid of
-   their maximum: each elementary interval between piece ends is split where two lines
-   cross, and each linear piece is integrated in closed form.
+3. the output terms these rules activate, and the exact centroid of their maximum.  Under
+   min implication that is the engine's sort-free staircase sum
+   (:class:`~fuzzyslide.integration.StaircasePlan` of the active terms alone, cached per set
+   of terms); under product implication each elementary interval between piece ends is split
+   where two scaled lines cross, and each linear piece is integrated in closed form.
 
 The result is the vectorized engine's to rounding (a test compares the two on random systems).
 Systems outside the common case return None from :func:`plan_scalar` and keep the vectorized
@@ -24,14 +26,15 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from .integration import term_segments
+from .integration import StaircasePlan, term_segments
 from .rules import Connective, Proposition
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .engine import MamdaniSystem
+    from .engine import MamdaniSystem, _OutputPlan
 
 __all__ = ["ScalarPlan", "plan_scalar"]
 
@@ -64,11 +67,57 @@ def _degree(term: _InputTerm, x: float) -> float:
 
 
 @dataclass(frozen=True)
+class _Staircase:
+    """A :class:`~fuzzyslide.integration.StaircasePlan` in plain Python lists."""
+
+    first: list[int]
+    steps: list[tuple[list[int], list[int]]]
+    entries: list[tuple[float, float, float, float, float, float, float, float]]
+    """(high, low, width, half_moment, k, base, drift, sign) per entry, in the plan's order."""
+
+    @classmethod
+    def of(cls, plan: StaircasePlan) -> _Staircase:
+        columns = (plan.high, plan.low, plan.width, plan.half_moment, plan.k, plan.base, plan.drift, plan.sign)
+        return cls(
+            plan.first.tolist(),
+            [(previous.tolist(), contribution.tolist()) for previous, contribution in plan.steps],
+            list(zip(*(c.tolist() for c in columns), strict=True)),
+        )
+
+    def totals(self, levels: list[float]) -> tuple[float, float]:
+        """``(∫ f, ∫ x f)`` as :func:`~fuzzyslide.integration.staircase_totals`, for one point."""
+        top = [levels[c] for c in self.first]
+        clipped = list(top)
+        below: list[float] = []
+        for previous, contribution in self.steps:
+            under = [top[i] for i in previous]
+            below += under
+            top = [u if u >= levels[c] else levels[c] for u, c in zip(under, contribution, strict=True)]
+            clipped += top
+        clipped += below
+        area = moment = 0.0
+        for c, (high, low, width, half_moment, k, base, drift, sign) in zip(clipped, self.entries, strict=True):
+            m = c if c < high else high
+            d = m - low
+            if d > 0.0:
+                deficit = k * d * d
+                area += sign * (m * width - deficit)
+                moment += sign * (m * half_moment - deficit * (base + drift * d))
+            else:
+                area += sign * (m * width)
+                moment += sign * (m * half_moment)
+        return area, moment
+
+
+@dataclass(frozen=True)
 class _Output:
     name: str
     default: float
     pieces: list[list[Line]]  # per output term: its non-zero linear pieces within the universe
     by_rule: dict[int, list[tuple[int, float]]]  # rule -> (term, weight) of its consequents here
+    contribution: dict[int, int]  # output term -> its bit in the engine's contribution masks
+    staircase: Callable[[int], StaircasePlan | None] | None  # the engine's plan for a mask (min implication)
+    staircases: dict[int, _Staircase] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -123,6 +172,18 @@ class ScalarPlan:
                 level = value * weight
                 if level > levels.get(term, 0.0):
                     levels[term] = level
+        if output.staircase is not None and levels:
+            # Min implication: the sort-free closed form of the engine, with the active terms' plan.
+            active = sorted(levels)
+            mask = sum(1 << output.contribution[t] for t in active)
+            plan = output.staircases.get(mask)
+            if plan is None:
+                engine_plan = output.staircase(mask)
+                if engine_plan is not None:
+                    plan = output.staircases.setdefault(mask, _Staircase.of(engine_plan))
+            if plan is not None:
+                area, moment = plan.totals([levels[t] for t in active])
+                return moment / area if area > 0.0 else output.default
         lines: list[Line] = []
         for term, h in levels.items():
             for x0, y0, x1, y1 in output.pieces[term]:
@@ -251,7 +312,22 @@ def plan_scalar(system: MamdaniSystem) -> ScalarPlan | None:
             strict=True,
         ):
             by_rule.setdefault(int(r), []).append((int(t), float(w)))
-        outputs.append(_Output(variable.name, float(variable.default), pieces, by_rule))
+        merged = plan.consequent_term[plan.merge_starts] if plan.merge_starts is not None else plan.consequent_term[:0]
+        contribution = {int(t): k for k, t in enumerate(merged.tolist())}
+
+        def staircase(mask: int, plan: _OutputPlan = plan) -> StaircasePlan | None:
+            return system._subplan(plan, mask).staircase
+
+        outputs.append(
+            _Output(
+                variable.name,
+                float(variable.default),
+                pieces,
+                by_rule,
+                contribution,
+                staircase if plan.staircase is not None else None,
+            )
+        )
     return ScalarPlan(
         lows=[float(v.low) for v in system.inputs],
         highs=[float(v.high) for v in system.inputs],

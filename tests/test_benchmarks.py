@@ -33,5 +33,6 @@ def test_benchmark_dry_run(tmp_path: Path) -> None:
     # the Monte-Carlo throughput in both scenarios.
     loop = report["controller_in_the_loop"]
     assert set(loop["seconds"]) == {"lookup", "inference"} and loop["fuzzy_calls"] == 2 * 50
+    assert set(loop["scenario_seconds"]) == {"nominal", "uncertain", "saturated", "disturbed"}
     assert set(loop["projected_seconds"]) == set(libraries) - {"fuzzyslide (exact)", "fuzzyslide (midpoint:1000)"}
     assert set(report["monte_carlo"]["scenarios"]) == {"nominal", "uncertain"}
