@@ -396,10 +396,13 @@ def _lookup_benchmarks(repeats: int, n: int, scalar_calls: int, dry_run: bool) -
             call()
             timings[key].append(time.perf_counter() - start)
     calls = [(float(a), float(b)) for a, b in points[:scalar_calls]]
-    start = time.perf_counter()
-    for a, b in calls:
-        table.evaluate({"s": a, "ds": b})
-    scalar = (time.perf_counter() - start) / len(calls)
+    passes = []
+    for _ in range(max(repeats, 3)):  # median of passes: one pass of microsecond calls is noisy
+        start = time.perf_counter()
+        for a, b in calls:
+            table.evaluate({"s": a, "ds": b})
+        passes.append((time.perf_counter() - start) / len(calls))
+    scalar = statistics.median(passes)
     return {
         "points": n,
         "points_per_second": {k: n / statistics.median(v) for k, v in timings.items()},

@@ -39,6 +39,7 @@ __all__ = [
     "AdaptivePieces",
     "ExactPieces",
     "Integration",
+    "StaircasePlan",
     "parse_integration",
 ]
 

@@ -7,6 +7,7 @@ it), so that the reference and the robot share one integrator.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 import os
@@ -253,18 +254,25 @@ def run_scenario(
         [poses, np.zeros((*poses.shape[:-1], 2)), np.broadcast_to(REFERENCE_START[:2], (*poses.shape[:-1], 2))],
         axis=-1,
     )
-    result = simulate(
-        None,
-        x0,
-        control_law,
-        duration=duration,
-        sample_time=sample_time,
-        progress=progress,
-        propagate=plant.propagate,
-        # One robot: a non-finite state ends the run (flagged below). N robots: the diverged ones
-        # carry NaN in their own rows and are flagged by the metrics; the others go on.
-        on_nonfinite="stop" if size is None else "continue",
-    )
+
+    # N robots: the diverged ones are flagged by the metrics; numpy's overflow warnings on their
+    # rows would say nothing more.
+    def quiet() -> contextlib.AbstractContextManager[Any]:
+        return contextlib.nullcontext() if size is None else np.errstate(over="ignore", invalid="ignore")
+
+    with quiet():
+        result = simulate(
+            None,
+            x0,
+            control_law,
+            duration=duration,
+            sample_time=sample_time,
+            progress=progress,
+            propagate=plant.propagate,
+            # One robot: a non-finite state ends the run (flagged below). N robots: the diverged ones
+            # carry NaN in their own rows and are flagged by the metrics; the others go on.
+            on_nonfinite="stop" if size is None else "continue",
+        )
     kept = result.u.shape[0]
     t = result.t
     theta_r = REFERENCE_START[2] + 0.8 * np.sin(t)
@@ -286,7 +294,8 @@ def run_scenario(
         torque_commanded=result.u,
         torque_applied=np.array(applied[:kept]),
     )
-    out.metrics = _metrics(out, p)
+    with quiet():
+        out.metrics = _metrics(out, p)
     if result.stopped_at is not None:  # the state became non-finite: that is divergence
         out.metrics["diverged"] = (
             True if np.ndim(out.metrics["diverged"]) == 0 else np.ones_like(out.metrics["diverged"])
