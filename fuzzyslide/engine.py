@@ -17,8 +17,8 @@ built.  An unknown variable or term is reported then, naming the rule.
     >>> x = InputVariable("x", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)})
     >>> y = OutputVariable("y", 0, 1, {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)})
     >>> system = MamdaniSystem([x], [y], ["if x is low then y is low", "if x is high then y is high"])
-    >>> float(system.evaluate({"x": 0.0})["y"])  # only 'low' fires: centroid of the half triangle
-    0.3333333333333333
+    >>> round(float(system.evaluate({"x": 0.0})["y"]), 12)  # only 'low' fires: centroid of the half triangle
+    0.333333333333
 """
 
 from __future__ import annotations
