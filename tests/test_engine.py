@@ -458,3 +458,37 @@ def test_the_paper_system_takes_the_cell_path_for_large_batches() -> None:
     assert len(returned) == 1 and returned[0] is not None
     with mock.patch.object(engine, "CELL_MIN_POINTS", 10**9):
         np.testing.assert_allclose(value, system.evaluate({"s": x, "ds": y})["u"], atol=ROUNDING)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_cell_path_with_three_inputs_and_rules_naming_some_of_them(seed: int) -> None:
+    """Cell codes combine one code per input (strides); rules may name one, two or three inputs."""
+    import itertools
+    from unittest import mock
+
+    from fuzzyslide import Trapezoid, engine
+
+    rng = np.random.default_rng(seed)
+    inputs = []
+    for i in range(3):
+        terms: dict[str, MembershipFunction] = {}
+        for t in range(int(rng.integers(2, 5))):
+            a, b, c = sorted(rng.uniform(-1.3, 1.3, 3))
+            terms[f"T{t}"] = Triangle(a, b, c) if rng.random() < 0.6 else Trapezoid(a, b, (b + c) / 2, c)
+        inputs.append(InputVariable(f"x{i}", -1, 1, terms))
+    z = OutputVariable("z", -1, 1, {f"C{k}": Triangle(*sorted(rng.uniform(-1.2, 1.2, 3))) for k in range(4)})
+    rules = []
+    for combo in itertools.product(*[v.term_names for v in inputs]):
+        if rng.random() < 0.4:
+            named = sorted(rng.choice(3, int(rng.integers(1, 4)), replace=False))
+            condition = " and ".join(f"x{i} is {combo[i]}" for i in named)
+            rules.append(f"if {condition} then z is C{rng.integers(0, 4)}")
+    rules.append("if x0 is T0 and x1 is T0 and x2 is T0 then z is C0")
+    system = MamdaniSystem(inputs, [z], rules, implication=["minimum", "product"][seed % 2])
+    assert system._cells is not None
+    points = rng.uniform(-1.2, 1.2, (engine.CELL_MIN_POINTS, 3))
+    with mock.patch.object(engine, "CELL_MIN_GROUP", 1):
+        cells = system.evaluate(points)["z"]
+    with mock.patch.object(engine, "CELL_MIN_POINTS", 10 * len(points)):
+        dense = system.evaluate(points)["z"]
+    np.testing.assert_allclose(cells, dense, atol=ROUNDING, equal_nan=True)
