@@ -2,9 +2,9 @@
 
 A rule table of ``T x T`` rules on partitions of the inputs fires at most four rules at any
 point, yet a dense batch evaluates all of them at every point.  The ends of the input
-terms' supports cut each input's range into cells: open intervals between consecutive ends,
-and the ends themselves.  Within one cell the same terms can be non-zero, so the same rules
-can fire and the same output terms can be active.  Points are grouped by their cell (one
+terms' supports cut each input's range into cells ``(b_{k-1}, b_k]``.  Within one cell the
+same terms can be non-zero (a term that starts at ``b_k`` is 0 there unless it jumps), so the
+same rules can fire and the same output terms can be active.  Points are grouped by their cell (one
 sort of integer codes), and each group evaluates only its cell's rules and integrates only
 its cell's output terms with a plan restricted to them (see ``MamdaniSystem._by_cells``).
 
@@ -36,6 +36,11 @@ def support(function: MembershipFunction) -> tuple[float, float]:
     return low, high
 
 
+def _starts_with_a_jump(function: MembershipFunction, low: float) -> bool:
+    """Whether the function is non-zero at its support's low end (a vertical left side)."""
+    return math.isfinite(low) and bool(function(np.array([low]))[0] > 0.0)
+
+
 @dataclass
 class Cell:
     """What the points of one cell evaluate.
@@ -65,16 +70,17 @@ class CellIndex:
     ----------
     bounds : list of ndarray, shape (B_i,)
         Per input, the sorted finite ends of its terms' supports.
-    supports : list of list of (float, float)
-        Per input, per term (in column order), the closed support.
+    supports : list of list of (float, float, bool)
+        Per input, per term (in column order), the closed support and whether the term is
+        non-zero at its low end.
     offsets : list of int
         Per input, the atom column of its first term.
     strides : list of int
-        Per input, the weight of its cell code (0 ... 2 B_i) in the combined code.
+        Per input, the weight of its cell code (0 ... B_i) in the combined code.
     """
 
     bounds: list[FloatArray]
-    supports: list[list[tuple[float, float]]]
+    supports: list[list[tuple[float, float, bool]]]
     offsets: list[int]
     strides: list[int]
     cache: dict[int, Cell] = field(default_factory=dict)
@@ -92,11 +98,13 @@ class CellIndex:
             spans = [support(f) for f in functions]
             ends = sorted({e for span in spans for e in span if math.isfinite(e)})
             bounds.append(np.array(ends, dtype=np.float64))
-            supports.append(spans)
+            supports.append(
+                [(lo, hi, _starts_with_a_jump(f, lo)) for (lo, hi), f in zip(spans, functions, strict=True)]
+            )
             offsets.append(column)
             strides.append(stride)
             column += len(functions)
-            stride *= 2 * len(ends) + 1
+            stride *= len(ends) + 1
             if stride >= 1 << 62:
                 return None
         return cls(bounds, supports, offsets, strides)
@@ -104,16 +112,14 @@ class CellIndex:
     def locate(self, x: FloatArray) -> IntArray:
         """Combined cell code of each point, shape (n,), for inputs ``x`` of shape (n, n_inputs).
 
-        Per input, ``2 k`` is the open interval below the ``k``-th end and ``2 k + 1`` is
-        that end itself.
+        Per input, ``k`` is the cell ``(b_{k-1}, b_k]`` of the ends ``b`` (``b_{-1} = -inf``,
+        ``b_B = inf``).
         """
         code = np.zeros(x.shape[0], dtype=np.int64)
         for i, (ends, stride) in enumerate(zip(self.bounds, self.strides, strict=True)):
             if not ends.size:
                 continue
-            column = x[:, i]
-            part = np.searchsorted(ends, column, side="left")
-            part += np.searchsorted(ends, column, side="right")
+            part = np.searchsorted(ends, x[:, i], side="left")
             if stride != 1:
                 part *= stride
             code += part
@@ -123,14 +129,10 @@ class CellIndex:
         """Boolean mask (n_columns,) of the input-term columns that can be non-zero in a cell."""
         active = np.zeros(n_columns, dtype=bool)
         for ends, spans, offset, stride in zip(self.bounds, self.supports, self.offsets, self.strides, strict=True):
-            part = (code // stride) % (2 * ends.size + 1)
-            k, on_end = divmod(part, 2)
-            for t, (lo, hi) in enumerate(spans):
-                if on_end:
-                    inside = lo <= ends[k] <= hi
-                else:
-                    left = ends[k - 1] if k > 0 else -math.inf
-                    right = ends[k] if k < ends.size else math.inf
-                    inside = lo < right and hi > left
-                active[offset + t] = inside
+            k = (code // stride) % (ends.size + 1)
+            left = float(ends[k - 1]) if k > 0 else -math.inf
+            right = float(ends[k]) if k < ends.size else math.inf
+            for t, (lo, hi, jump) in enumerate(spans):
+                # Non-zero somewhere in (left, right]: at its own low end only if it jumps there.
+                active[offset + t] = hi > left and (lo < right or (lo == right and jump))
         return active

@@ -462,7 +462,8 @@ def test_the_paper_system_takes_the_cell_path_for_large_batches() -> None:
 
 @pytest.mark.parametrize("seed", range(6))
 def test_cell_path_with_three_inputs_and_rules_naming_some_of_them(seed: int) -> None:
-    """Cell codes combine one code per input (strides); rules may name one, two or three inputs."""
+    """Cell codes combine one code per input (strides); rules may name one, two or three inputs;
+    input terms may have vertical sides, and points lie on the supports' ends."""
     import itertools
     from unittest import mock
 
@@ -474,7 +475,10 @@ def test_cell_path_with_three_inputs_and_rules_naming_some_of_them(seed: int) ->
         terms: dict[str, MembershipFunction] = {}
         for t in range(int(rng.integers(2, 5))):
             a, b, c = sorted(rng.uniform(-1.3, 1.3, 3))
-            terms[f"T{t}"] = Triangle(a, b, c) if rng.random() < 0.6 else Trapezoid(a, b, (b + c) / 2, c)
+            shape = rng.integers(4)  # vertical sides too: a term may be non-zero at its support's end
+            terms[f"T{t}"] = [Triangle(a, b, c), Trapezoid(a, b, (b + c) / 2, c), Triangle(a, a, c), Triangle(a, c, c)][
+                shape
+            ]
         inputs.append(InputVariable(f"x{i}", -1, 1, terms))
     z = OutputVariable("z", -1, 1, {f"C{k}": Triangle(*sorted(rng.uniform(-1.2, 1.2, 3))) for k in range(4)})
     rules = []
@@ -487,6 +491,11 @@ def test_cell_path_with_three_inputs_and_rules_naming_some_of_them(seed: int) ->
     system = MamdaniSystem(inputs, [z], rules, implication=["minimum", "product"][seed % 2])
     assert system._cells is not None
     points = rng.uniform(-1.2, 1.2, (engine.CELL_MIN_POINTS, 3))
+    for column in range(3):  # a third of the points exactly on the supports' ends
+        ends = _support_ends(system, column)
+        if ends:
+            on_end = rng.random(len(points)) < 0.3
+            points[on_end, column] = rng.choice(ends, on_end.sum())
     with mock.patch.object(engine, "CELL_MIN_GROUP", 1):
         cells = system.evaluate(points)["z"]
     with mock.patch.object(engine, "CELL_MIN_POINTS", 10 * len(points)):
