@@ -9,6 +9,7 @@ plant with ``substeps`` steps.  Every signal is logged into arrays.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -60,6 +61,17 @@ def _rk4(f: Plant, t: float, x: FloatArray, u: FloatArray, params: Any, h: float
     k4 = f(t + h, x + h * k3, u, params)
     result: FloatArray = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
     return result
+
+
+SMALL_STATE = 16
+"""States of at most this many components are checked for finiteness in plain floats (a numpy
+call costs about 2 µs, more than the rest of a sample's bookkeeping)."""
+
+
+def _all_finite(x: FloatArray) -> bool:
+    if x.size <= SMALL_STATE:
+        return all(map(math.isfinite, x.ravel().tolist()))
+    return bool(np.isfinite(x).all())
 
 
 def simulate(
@@ -156,7 +168,7 @@ def simulate(
                     if input_disturbance is not None:
                         applied = u + np.asarray(input_disturbance(tj), dtype=np.float64)
                     x = _rk4(plant, tj, x, applied, params, h)
-        if on_nonfinite != "continue" and not np.all(np.isfinite(x)):
+        if on_nonfinite != "continue" and not _all_finite(x):
             if on_nonfinite == "stop":
                 assert us is not None
                 logs = {name: value[:k] for name, value in logged.items()}

@@ -264,7 +264,7 @@ class RobotPlant:
         tau_l: Any
         if scalar:
             x1, x2, x3, x4, x5, xr, yr = state.tolist()
-            tau_r, tau_l = (float(v) for v in torque)
+            tau_r, tau_l = torque.tolist()
             rates = self._scalar_rates
         else:
             x1, x2, x3, x4, x5, xr, yr = (state[..., k] for k in range(7))
