@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from hypothesis import strategies as st
 
 from fuzzyslide import (
@@ -40,6 +42,35 @@ def piecewise_terms(low: float = -1.0, high: float = 1.0) -> st.SearchStrategy[M
     return st.one_of(triangles(low, high), trapezoids(low, high))
 
 
+Terms = dict[str, MembershipFunction]
+
+
+def _rule_table(
+    draw: st.DrawFn,
+    max_terms: int,
+    input_terms: st.SearchStrategy[MembershipFunction],
+    rule: Callable[[str, str, str], str],
+    *,
+    extra: Callable[[list[str]], list[str]] = lambda out: [],
+) -> tuple[Terms, Terms, Terms, list[str]]:
+    """Input terms A0.. and B0.. (2 to ``max_terms`` each), output terms C0.. (2 to 5), and a
+    random subset of the A x B table as rules (``rule(a, b, c)`` writes one), never empty."""
+    n_in = draw(st.integers(2, max_terms))
+    n_out = draw(st.integers(2, 5))
+    in_terms = {f"A{i}": draw(input_terms) for i in range(n_in)}
+    in_terms2 = {f"B{i}": draw(input_terms) for i in range(n_in)}
+    out_terms: Terms = {f"C{i}": draw(piecewise_terms()) for i in range(n_out)}
+    rules = []
+    for a in in_terms:
+        for b in in_terms2:
+            if draw(st.booleans()):
+                rules.append(rule(a, b, draw(st.sampled_from(sorted(out_terms)))))
+    rules += extra(sorted(out_terms))
+    if not rules:
+        rules.append(f"if x is A0 and y is B0 then z is {sorted(out_terms)[0]}")
+    return in_terms, in_terms2, out_terms, rules
+
+
 @st.composite
 def two_input_systems(
     draw: st.DrawFn,
@@ -49,20 +80,12 @@ def two_input_systems(
     defuzzifier: str = "centroid",
 ) -> MamdaniSystem:
     """Random two-input, one-output systems with piecewise-linear terms on [-1, 1]."""
-    n_in = draw(st.integers(2, 4))
-    n_out = draw(st.integers(2, 5))
-    in_terms = {f"A{i}": draw(piecewise_terms()) for i in range(n_in)}
-    in_terms2 = {f"B{i}": draw(piecewise_terms()) for i in range(n_in)}
-    out_terms = {f"C{i}": draw(piecewise_terms()) for i in range(n_out)}
-    rules = []
-    for a in in_terms:
-        for b in in_terms2:
-            if draw(st.booleans()):
-                c = draw(st.sampled_from(sorted(out_terms)))
-                op = draw(st.sampled_from(["and", "or"]))
-                rules.append(f"if x is {a} {op} y is {b} then z is {c}")
-    if not rules:
-        rules.append(f"if x is A0 and y is B0 then z is {sorted(out_terms)[0]}")
+    in_terms, in_terms2, out_terms, rules = _rule_table(
+        draw,
+        4,
+        piecewise_terms(),
+        lambda a, b, c: f"if x is {a} {draw(st.sampled_from(['and', 'or']))} y is {b} then z is {c}",
+    )
     return MamdaniSystem(
         [InputVariable("x", -1, 1, in_terms), InputVariable("y", -1, 1, in_terms2)],
         [OutputVariable("z", -1, 1, out_terms)],
@@ -87,22 +110,15 @@ def strict_triangles(draw: st.DrawFn, low: float = -1.0, high: float = 1.0) -> T
 def conjunctive_systems(draw: st.DrawFn) -> MamdaniSystem:
     """Systems of the scalar fast path: AND rules (some naming one input only, some weighted),
     input terms without vertical sides, max aggregation, exact centroid."""
-    n_in = draw(st.integers(2, 5))
-    n_out = draw(st.integers(2, 5))
-    in_terms = {f"A{i}": draw(strict_triangles()) for i in range(n_in)}
-    in_terms2 = {f"B{i}": draw(strict_triangles()) for i in range(n_in)}
-    out_terms = {f"C{i}": draw(piecewise_terms()) for i in range(n_out)}
-    rules = []
-    for a in in_terms:
-        for b in in_terms2:
-            if draw(st.booleans()):
-                c = draw(st.sampled_from(sorted(out_terms)))
-                weight = draw(st.sampled_from(["", " with 0.5", " with 0.9"]))
-                rules.append(f"if x is {a} and y is {b} then z is {c}{weight}")
-    if draw(st.booleans()):
-        rules.append(f"if y is B0 then z is {sorted(out_terms)[-1]}")
-    if not rules:
-        rules.append(f"if x is A0 and y is B0 then z is {sorted(out_terms)[0]}")
+    in_terms, in_terms2, out_terms, rules = _rule_table(
+        draw,
+        5,
+        strict_triangles(),
+        lambda a, b, c: (
+            f"if x is {a} and y is {b} then z is {c}{draw(st.sampled_from(['', ' with 0.5', ' with 0.9']))}"
+        ),
+        extra=lambda out: [f"if y is B0 then z is {out[-1]}"] if draw(st.booleans()) else [],
+    )
     return MamdaniSystem(
         [InputVariable("x", -1, 1, in_terms), InputVariable("y", -1, 1, in_terms2)],
         [OutputVariable("z", -1, 1, out_terms, default=draw(st.sampled_from([float("nan"), 0.0])))],
