@@ -447,6 +447,61 @@ class MamdaniSystem:
         return tuple(v.name for v in self.outputs)
 
     @property
+    def input_ranges(self) -> tuple[tuple[float, float], ...]:
+        """``(low, high)`` of each input's universe, in order (see :class:`~fuzzyslide.maps.FuzzyMap`)."""
+        return tuple((float(v.low), float(v.high)) for v in self.inputs)
+
+    def point_function(self, output: str | None = None) -> Callable[..., float]:
+        """``f(x1, ..., xn) -> float``: one output at one point, in plain floats.
+
+        The one-point path of :meth:`evaluate` without its dictionaries and 0-d arrays: the
+        same arithmetic, so the same value to the last bit.  A system outside the one-point
+        path's common case gets a function that calls :meth:`evaluate`.
+
+        Parameters
+        ----------
+        output : str, optional
+            The output to compute; the only output if omitted.
+
+        Returns
+        -------
+        callable
+            One float per input, in :attr:`input_names` order, to the output as a float.
+
+        Raises
+        ------
+        EvaluationError
+            If ``output`` is not an output of the system, or is omitted for a system with
+            several outputs.
+
+        Examples
+        --------
+        >>> from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable, Triangle
+        >>> terms = {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}
+        >>> system = MamdaniSystem(
+        ...     [InputVariable("x", 0, 1, terms)],
+        ...     [OutputVariable("y", 0, 1, terms)],
+        ...     ["if x is low then y is low", "if x is high then y is high"],
+        ... )
+        >>> f = system.point_function("y")
+        >>> f(0.5), f(0.5) == float(system.evaluate({"x": 0.5})["y"])
+        (0.5, True)
+        """
+        name = _chosen_output(self.output_names, output)
+        plan = self._scalar
+        names = self._input_names
+        if plan is not None:
+            evaluate = plan.evaluate
+            if len(names) == 2:
+                return lambda a, b: evaluate([a, b])[name]
+            return lambda *point: evaluate(list(point))[name]
+
+        def through_evaluate(*point: float) -> float:
+            return float(self.evaluate(dict(zip(names, point, strict=True)))[name])
+
+        return through_evaluate
+
+    @property
     def settings(self) -> dict[str, str]:
         """The operator and defuzzification settings, by role."""
         return {
@@ -1156,6 +1211,17 @@ class MamdaniSystem:
             f"outputs={list(self.output_names)}, rules={len(self.rules)}, "
             f"integration='{self.integration}')"
         )
+
+
+def _chosen_output(names: tuple[str, ...], output: str | None) -> str:
+    """``output`` checked against ``names``, or the only output if it is None."""
+    if output is None:
+        if len(names) != 1:
+            raise EvaluationError(f"the map has {len(names)} outputs ({', '.join(names)}): name the one to compute")
+        return names[0]
+    if output not in names:
+        raise EvaluationError(f"'{output}' is not an output of the map; its outputs are {', '.join(names)}")
+    return output
 
 
 def _rebuild(

@@ -43,6 +43,7 @@ from ._typing import ArrayLike, FloatArray
 from .engine import MamdaniSystem
 from .errors import EvaluationError, FuzzySlideError, ParameterError, RuleBaseError
 from .lookup import LookupTable, compile_lookup
+from .maps import FuzzyMap
 
 __all__ = [
     "DecentralizedFSMC",
@@ -1447,16 +1448,9 @@ SAMPLE_TIME_RTOL = 1e-9
 :func:`~fuzzyslide.simulate.simulate` and :func:`~fuzzyslide.control_interop.to_nlsys` compare with it."""
 
 
-def _point_function(fuzzy_map: MamdaniSystem | LookupTable, output: str) -> Callable[[float, float], float]:
-    """``f(s̄, ds̄) -> ū`` in plain floats: the map's one-point path without the dictionaries
-    and 0-d arrays of ``evaluate`` (the same arithmetic, so the same value)."""
-    if isinstance(fuzzy_map, LookupTable):
-        return fuzzy_map._scalar
-    plan = fuzzy_map._scalar
-    if plan is not None:
-        return lambda s_bar, ds_bar: plan.evaluate([s_bar, ds_bar])[output]
-    s_name, ds_name = fuzzy_map.input_names
-    return lambda s_bar, ds_bar: float(fuzzy_map.evaluate({s_name: s_bar, ds_name: ds_bar})[output])
+def _point_function(fuzzy_map: FuzzyMap, output: str) -> Callable[[float, float], float]:
+    """``f(s̄, ds̄) -> ū`` in plain floats (see :meth:`~fuzzyslide.maps.FuzzyMap.point_function`)."""
+    return fuzzy_map.point_function(output)
 
 
 Mapping = Callable[[FloatArray, FloatArray], FloatArray]

@@ -401,6 +401,45 @@ class LookupTable:
         return (self.output,)
 
     @property
+    def input_ranges(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """``(low, high)`` of the row and column breakpoints (outside, the table clamps)."""
+        rows, columns = self.row_breakpoints, self.column_breakpoints
+        return ((float(rows[0]), float(rows[-1])), (float(columns[0]), float(columns[-1])))
+
+    def point_function(self, output: str | None = None) -> Callable[[float, float], float]:
+        """``f(row, column) -> float``: the table at one point, in plain floats.
+
+        The same operations in the same order as :meth:`interpolate`, so that a point and a
+        batch agree bit for bit, without numpy's per-call cost.
+
+        Parameters
+        ----------
+        output : str, optional
+            The table's output (its only one); checked if given.
+
+        Returns
+        -------
+        callable
+            ``f(row_value, column_value) -> float``.
+
+        Raises
+        ------
+        EvaluationError
+            If ``output`` is not the table's output.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> table = LookupTable("e", "de", "u", np.array([0.0, 1.0]), np.array([0.0, 2.0]),
+        ...                     np.array([[0.0, 2.0], [1.0, 3.0]]))
+        >>> table.point_function()(0.5, 2.0)
+        2.5
+        """
+        if output is not None and output != self.output:
+            raise EvaluationError(f"'{output}' is not an output of the map; its output is {self.output}")
+        return self._scalar
+
+    @property
     def name(self) -> str:
         """The source system's name, if recorded."""
         return str(self.provenance.get("source_name", ""))

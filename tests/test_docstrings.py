@@ -12,7 +12,8 @@ over every module of the package except ``fuzzyslide.__main__`` and private modu
   ``*args``/``**kwargs`` by their names, with or without the stars), and no name that is
   not a parameter.  A class documents its parameters in the class docstring (what the
   documentation renders); a method's docstring may be inherited (:func:`inspect.getdoc`).
-  Properties need no ``Parameters``.
+  Properties need no ``Parameters``; a :class:`typing.Protocol` (never constructed) documents
+  its methods, not a constructor.
 
 One test case per object, so that a failure names it.
 """
@@ -136,6 +137,8 @@ def test_every_parameter_is_documented(qualname: str, target: Any) -> None:
         cls, name = target
         function, drops_first = next((f, d) for n, f, d in _public_methods(cls) if n == name)
         doc = inspect.getdoc(getattr(cls, name))
+    elif inspect.isclass(target) and getattr(target, "_is_protocol", False):
+        return  # a typing.Protocol is not constructed: it has no parameters of its own
     elif inspect.isclass(target):
         function, drops_first, doc = _init(target), True, _own_doc(target)
     else:
