@@ -126,6 +126,7 @@ def test_right_triangle_with_vertical_side() -> None:
 @pytest.mark.parametrize("implication", ["minimum", "product"])
 @pytest.mark.parametrize("aggregation", ["maximum", "sum", "probabilistic_sum"])
 @pytest.mark.parametrize("defuzzifier", ["centroid", "bisector"])
+@pytest.mark.slow
 def test_two_overlapping_terms_against_quad(implication: str, aggregation: str, defuzzifier: str) -> None:
     """Two overlapping output terms activated at 0.7 and 0.4 (rule weight 4/7 scales the second)."""
     a, b = m.Triangle(0.0, 1.0, 3.0), m.Trapezoid(1.0, 2.0, 2.5, 4.0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import pickle
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -186,3 +187,78 @@ def test_stacked_evaluation_equals_single() -> None:
         np.testing.assert_allclose(out[:, k], f(x), atol=1e-15)
     by_rows = _StackedMembership(functions, axis=-2)(x[None, None, :])
     np.testing.assert_allclose(by_rows[0], out.T, atol=1e-15)
+
+
+REGISTRY_ORDER = (
+    "triangle", "trapezoid", "piecewise_linear", "singleton", "gaussian", "two_sided_gaussian", "bell", "sigmoid",
+    "difference_of_sigmoids", "product_of_sigmoids", "s_shape", "z_shape", "pi_shape", "ramp", "rectangle", "spike",
+    "cosine", "concave",
+)  # fmt: skip
+"""The built-in keys in registry order: file formats and the documentation list them so."""
+
+EVERY_SHAPE = [
+    m.Triangle(-1, 0, 2), m.Trapezoid(-1, 0, 0.5, 2, height=0.5),
+    m.PiecewiseLinear(((-1, 0), (0, 1), (0, 0.5), (2, 0))), m.Singleton(0.25), m.Gaussian(0.3, 0.7),
+    m.TwoSidedGaussian(-0.5, 0.3, 0.5, 0.2), m.Bell(0, 0.5, 2),
+    m.Sigmoid(0, -4), m.DifferenceOfSigmoids(-1, 4, 1, 4), m.ProductOfSigmoids(-1, 4, 1, -4), m.SShape(-1, 1),
+    m.ZShape(-1, 1), m.PiShape(-1, -0.5, 0.5, 1), m.Ramp(1, -1), m.Rectangle(-0.5, 0.5), m.Spike(0, 2),
+    m.Cosine(0, 1.5), m.Concave(0.5, 1),
+]  # fmt: skip
+
+
+def test_registry_order_and_names_are_fixed() -> None:
+    assert tuple(m.MEMBERSHIP_FUNCTIONS)[: len(REGISTRY_ORDER)] == REGISTRY_ORDER
+    assert [type(f).key for f in EVERY_SHAPE] == list(REGISTRY_ORDER)  # one example of each, in order
+    assert all(cls.key == key for key, cls in m.MEMBERSHIP_FUNCTIONS.items())
+
+
+@pytest.mark.parametrize("mf", EVERY_SHAPE, ids=lambda f: type(f).__name__)
+def test_every_shape_pickles_and_rebuilds_from_its_dict(mf: m.MembershipFunction) -> None:
+    """Systems pickle their terms; a copy is equal and evaluates to the same bits."""
+    copy = pickle.loads(pickle.dumps(mf))
+    assert type(copy) is type(mf) and copy == mf
+    x = np.linspace(-3, 3, 241)
+    np.testing.assert_array_equal(copy(x), mf(x))
+    spec = mf.to_dict()
+    assert m.membership_from_params(spec["shape"], spec["parameters"], height=spec.get("height", 1.0)) == mf
+
+
+def test_the_package_re_exports_every_submodule_name() -> None:
+    from fuzzyslide.membership import base, bumps, linear, registry, shoulders
+
+    names = []
+    for module in (base, linear, bumps, shoulders, registry):
+        for name in module.__all__:
+            assert getattr(m, name) is getattr(module, name), name
+            names.append(name)
+    assert sorted(names) == sorted(m.__all__)
+
+
+def test_the_fast_linear_stack_equals_the_kernel() -> None:
+    """Triangles and trapezoids without vertical sides stack to ``min(rise, fall)`` clipped to [0, 1]."""
+    x = np.linspace(-2, 3, 201)[:, None]
+    triangles = (np.array([-1.0, 0.0, 0.5]), np.array([0.0, 0.5, 0.7]), np.array([0.5, 1.0, 2.0]))
+    trapezoids = (np.array([-1.0, 0.0]), np.array([0.0, 0.5]), np.array([0.2, 0.6]), np.array([0.5, 1.0]))
+    for cls, parameters in ((m.Triangle, triangles), (m.Trapezoid, trapezoids)):
+        fast = cls.stack(parameters)
+        expected = cls.kernel(x, *parameters)
+        np.testing.assert_allclose(fast(x), expected, rtol=0, atol=EXACT)
+        np.testing.assert_array_equal(np.clip(fast.unclipped(x), 0.0, 1.0), fast(x))  # type: ignore[attr-defined]
+    # A vertical side, or a width below the float range: the careful kernel, without a fused form.
+    for parameters in ((0.0, 0.0, 1.0), (0.0, 5e-324, 1.0)):
+        careful = m.Triangle.stack(tuple(np.array([p]) for p in parameters))
+        assert not hasattr(careful, "unclipped")
+        np.testing.assert_array_equal(careful(x), m.Triangle(*parameters)(x))
+
+
+def test_a_side_steep_enough_to_overflow_inside_the_universe_gives_its_limits_quietly() -> None:
+    """A side of width 1e-250 has a slope of 1e250: ``(x - left) * rise`` overflows to ±inf for x
+    far inside a universe of ±1e100.  The stack gives the limits (0 or 1), as the kernel does, and
+    no RuntimeWarning (the suite turns warnings into errors)."""
+    x = np.array([-1e99, -1.0, 0.0, 5e-251, 1e-250, 0.5, 1e99])[:, None]
+    parameters = (np.array([-1e100, 0.0]), np.array([0.0, 1e-250]), np.array([1e100, 1.0]))
+    fast = m.Triangle.stack(parameters)
+    assert hasattr(fast, "unclipped")  # still the fused form, guarded
+    np.testing.assert_allclose(fast(x), m.Triangle.kernel(x, *parameters), rtol=0, atol=EXACT)
+    assert fast(x)[:, 1].tolist() == [0.0, 0.0, 0.0, 0.5, 1.0, pytest.approx(0.5), 0.0]
+    np.testing.assert_array_equal(np.clip(fast.unclipped(x), 0.0, 1.0), fast(x))  # type: ignore[attr-defined]
