@@ -6,7 +6,7 @@ terms' supports cut each input's range into cells ``(b_{k-1}, b_k]``.  Within on
 same terms can be non-zero (a term that starts at ``b_k`` is 0 there unless it jumps), so the
 same rules can fire and the same output terms can be active.  Points are grouped by their cell (one
 sort of integer codes), and each group evaluates only its cell's rules and integrates only
-its cell's output terms with a plan restricted to them (see ``MamdaniSystem._by_cells``).
+its cell's output terms with a plan restricted to them (see :mod:`fuzzyslide.engine.grouped`).
 
 Degrees, firing strengths and levels are computed with the same kernels as the dense path,
 so the result is the dense path's to rounding (a test compares the two).
@@ -80,7 +80,7 @@ class Cell:
     rules : ndarray of int, shape (r,)
         The rules that can fire in the cell, increasing.
     atoms : ndarray of int, shape (P, r)
-        Their atom columns, one row per operand position (as ``MamdaniSystem._and_atoms``).
+        Their atom columns, one row per operand position (as the engine's compiled conjunctions).
     outputs : list of (int, ndarray of int, ndarray of int, ndarray or None)
         Per output plan: the bit mask of its contributions that can be active here, the
         positions (into ``rules``) of the consequents on them sorted by term, where each

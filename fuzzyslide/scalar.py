@@ -17,8 +17,8 @@ plain floats instead, and only touches what is non-zero:
    where two scaled lines cross, and each linear piece is integrated in closed form.
 
 The result is the vectorized engine's to rounding (a test compares the two on random systems).
-Systems outside the common case return None from :func:`plan_scalar` and keep the vectorized
-path.
+Systems outside the common case return None from :func:`plan_scalar` (:func:`scalar_obstacle`
+says why) and keep the vectorized path.
 """
 
 from __future__ import annotations
@@ -26,17 +26,18 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from .integration import StaircasePlan, term_segments
-from .rules import Connective, Proposition
+from .rules import Connective, Proposition, Rule
+from .variable import InputVariable
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .engine import MamdaniSystem, _OutputPlan
+    from .engine.outputs import _OutputPlan
 
-__all__ = ["ScalarPlan", "plan_scalar"]
+__all__ = ["ScalarPlan", "plan_scalar", "scalar_obstacle"]
 
 Line = tuple[float, float, float, float]
 """A linear piece ``(x0, y0, x1, y1)`` with ``x0 < x1``."""
@@ -116,7 +117,7 @@ class _Output:
     pieces: list[list[Line]]  # per output term: its non-zero linear pieces within the universe
     by_rule: dict[int, list[tuple[int, float]]]  # rule -> (term, weight) of its consequents here
     contribution: dict[int, int]  # output term -> its bit in the engine's contribution masks
-    staircase: Callable[[int], StaircasePlan | None] | None  # the engine's plan for a mask (min implication)
+    staircase: Callable[[int], StaircasePlan] | None  # the engine's plan for a mask (min implication), else None
     staircases: dict[int, _Staircase] = field(default_factory=dict)
 
 
@@ -124,7 +125,8 @@ class _Output:
 class ScalarPlan:
     """What :meth:`evaluate` needs, fixed when the system is built.
 
-    Made by :func:`plan_scalar`; the fields below are its attributes.
+    Made by :func:`plan_scalar` when a system is built (its ``paths.scalar``); the fields
+    below are its attributes.
 
     Parameters
     ----------
@@ -148,14 +150,13 @@ class ScalarPlan:
     Examples
     --------
     >>> from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable, Triangle
-    >>> from fuzzyslide.scalar import plan_scalar
     >>> terms = {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}
     >>> system = MamdaniSystem(
     ...     [InputVariable("x", 0, 1, terms)],
     ...     [OutputVariable("y", 0, 1, terms)],
     ...     ["if x is low then y is low", "if x is high then y is high"],
     ... )
-    >>> plan = plan_scalar(system)
+    >>> plan = system.paths.scalar  # made by plan_scalar when the system was built
     >>> plan.lows, plan.highs, plan.product_and
     ([0.0], [1.0], False)
     >>> plan.evaluate([0.5])
@@ -191,14 +192,13 @@ class ScalarPlan:
         Examples
         --------
         >>> from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable, Triangle
-        >>> from fuzzyslide.scalar import plan_scalar
         >>> terms = {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}
         >>> system = MamdaniSystem(
         ...     [InputVariable("x", 0, 1, terms)],
         ...     [OutputVariable("y", 0, 1, terms)],
         ...     ["if x is low then y is low", "if x is high then y is high"],
         ... )
-        >>> round(plan_scalar(system).evaluate([-5.0])["y"], 12)  # clipped to x = 0
+        >>> round(system.paths.scalar.evaluate([-5.0])["y"], 12)  # clipped to x = 0
         0.333333333333
         """
         active: list[list[tuple[int, float]]] = []
@@ -237,34 +237,20 @@ class ScalarPlan:
                 level = value * weight
                 if level > levels.get(term, 0.0):
                     levels[term] = level
-        if output.staircase is not None and levels:
-            # Min implication: the sort-free closed form of the engine, with the active terms' plan.
+        if output.staircase is not None:
+            # Min implication (whose plans all have a staircase): the sort-free closed form of the
+            # engine, with the active terms' plan.
+            if not levels:
+                return output.default
             active = sorted(levels)
             mask = sum(1 << output.contribution[t] for t in active)
             plan = output.staircases.get(mask)
             if plan is None:
-                engine_plan = output.staircase(mask)
-                if engine_plan is not None:
-                    plan = output.staircases.setdefault(mask, _Staircase.of(engine_plan))
-            if plan is not None:
-                area, moment = plan.totals([levels[t] for t in active])
-                return moment / area if area > 0.0 else output.default
-        lines: list[Line] = []
-        for term, h in levels.items():
-            for x0, y0, x1, y1 in output.pieces[term]:
-                if self.product_implication:
-                    lines.append((x0, y0 * h, x1, y1 * h))
-                elif y0 <= h and y1 <= h:
-                    lines.append((x0, y0, x1, y1))
-                elif y0 >= h and y1 >= h:
-                    lines.append((x0, h, x1, h))
-                else:  # the piece crosses the clip level (pieces narrower than an ulp dropped)
-                    xc = x0 + (h - y0) / (y1 - y0) * (x1 - x0)
-                    first, second = ((x0, y0, xc, h), (xc, h, x1, h)) if y0 < h else ((x0, h, xc, h), (xc, h, x1, y1))
-                    if xc > x0:
-                        lines.append(first)
-                    if x1 > xc:
-                        lines.append(second)
+                plan = output.staircases.setdefault(mask, _Staircase.of(output.staircase(mask)))
+            area, moment = plan.totals([levels[t] for t in active])
+            return moment / area if area > 0.0 else output.default
+        # Product implication: the scaled pieces.
+        lines = [(x0, y0 * h, x1, y1 * h) for term, h in levels.items() for x0, y0, x1, y1 in output.pieces[term]]
         area, moment = _integrate_maximum(lines)
         if not area > 0.0:
             return output.default
@@ -313,19 +299,124 @@ def _integrate_maximum(lines: list[Line]) -> tuple[float, float]:
     return area, moment
 
 
-def plan_scalar(system: MamdaniSystem) -> ScalarPlan | None:
-    """The plain-Python plan of ``system``, or None if it is outside the common case.
+def scalar_obstacle(
+    inputs: Sequence[InputVariable],
+    rules: Sequence[Rule],
+    outputs: Sequence[_OutputPlan],
+    *,
+    conjunction: str,
+    implication: str,
+) -> str:
+    """Why a system is outside the one-point path's common case ("" if it is inside).
 
     The common case is described in the module's docstring: clipped inputs with
-    piecewise-linear terms that are 0 at both ends and have no vertical side, rules
-    that are conjunctions of plain propositions, min or
-    product conjunction and implication, and per output piecewise-linear terms, max
-    aggregation and the exact centroid.
+    piecewise-linear terms that are 0 at both ends and have no vertical side, rules that
+    are conjunctions of plain propositions, min or product conjunction and implication,
+    and per output piecewise-linear terms, max aggregation and the exact centroid.
 
     Parameters
     ----------
-    system : MamdaniSystem
-        A built system (the engine calls this when it is constructed).
+    inputs : sequence of InputVariable
+        The system's inputs, in order.
+    rules : sequence of Rule
+        The system's rules, tables expanded, in order.
+    outputs : sequence of output plans
+        The engine's plan of each output under the system's own integration.
+    conjunction : str
+        Key of the system's t-norm for ``and``; keyword-only.
+    implication : str
+        Key of the system's implication; keyword-only.
+
+    Returns
+    -------
+    str
+        The first obstacle found, as a sentence; "" if there is none.
+
+    Examples
+    --------
+    The engine calls it when a system is built; the answer is in the system's
+    :attr:`~fuzzyslide.engine.MamdaniSystem.paths`:
+
+    >>> from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable, Triangle
+    >>> terms = {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}
+    >>> rules = ["if x is low then y is low", "if x is high then y is high"]
+    >>> x, y = InputVariable("x", 0, 1, terms), OutputVariable("y", 0, 1, terms)
+    >>> MamdaniSystem([x], [y], rules).paths.scalar_obstacle
+    ''
+    >>> MamdaniSystem([x], [y], rules, defuzzifier="bisector").paths.scalar_obstacle
+    "the one-point path needs the exact centroid of max-aggregated sets, but output 'y' has 'bisector'"
+    """
+    for label, key in (("conjunction", conjunction), ("implication", implication)):
+        if key not in ("minimum", "product"):
+            return f"the one-point path needs min or product {label}, but the system's is '{key}'"
+    for v in inputs:
+        if v.out_of_range != "clip":
+            return f"the one-point path needs clipped inputs, but input '{v.name}' has out_of_range='{v.out_of_range}'"
+        for name, f in v.terms:
+            if not f.is_piecewise_linear:
+                return f"the one-point path needs piecewise-linear input terms, but '{name}' of '{v.name}' is not"
+            xs, ys = (a.tolist() for a in f.vertices())
+            if any(y != 0.0 for y in (ys[0], ys[-1])) or any(b <= a for a, b in itertools.pairwise(xs)):
+                # Shoulders and jumps would need the general membership code: keep it simple.
+                return (
+                    f"the one-point path needs input terms that are 0 at both ends, without vertical sides, "
+                    f"but '{name}' of '{v.name}' is not"
+                )
+    for r, rule in enumerate(rules):
+        a = rule.antecedent
+        propositions = [a] if isinstance(a, Proposition) else list(a.operands) if isinstance(a, Connective) else []
+        plain = [p for p in propositions if isinstance(p, Proposition) and not p.hedges]
+        if not propositions or (isinstance(a, Connective) and a.operator != "and") or len(plain) != len(propositions):
+            return f"the one-point path needs conjunctions of plain propositions, but rule {r + 1} is not one"
+    return next((why for why in map(_output_obstacle, outputs) if why), "")
+
+
+def _output_obstacle(plan: _OutputPlan) -> str:
+    """Why one output keeps the one-point path out ("" if it does not)."""
+    if (
+        plan.exact is None
+        or plan.defuzzifier.key != "centroid"
+        or plan.aggregation.key != "maximum"
+        or plan.exact.degree > 1
+    ):
+        how = "no exact integration" if plan.exact is None else f"'{plan.defuzzifier.key}'"
+        if plan.exact is not None and plan.defuzzifier.key == "centroid":
+            how = f"'{plan.aggregation.key}' aggregation"
+        return (
+            "the one-point path needs the exact centroid of max-aggregated sets, "
+            f"but output '{plan.variable.name}' has {how}"
+        )
+    return ""
+
+
+def plan_scalar(
+    inputs: Sequence[InputVariable],
+    rules: Sequence[Rule],
+    outputs: Sequence[_OutputPlan],
+    *,
+    conjunction: str,
+    implication: str,
+    staircase_of: Callable[[_OutputPlan, int], StaircasePlan | None],
+) -> ScalarPlan | None:
+    """The plain-Python plan of a system, or None if it is outside the common case.
+
+    The common case is the one of :func:`scalar_obstacle`.
+
+    Parameters
+    ----------
+    inputs : sequence of InputVariable
+        The system's inputs, in order.
+    rules : sequence of Rule
+        The system's rules, tables expanded, in order.
+    outputs : sequence of output plans
+        The engine's plan of each output under the system's own integration.
+    conjunction : str
+        Key of the system's t-norm for ``and``; keyword-only.
+    implication : str
+        Key of the system's implication; keyword-only.
+    staircase_of : callable
+        ``staircase_of(plan, mask)``: the engine's staircase plan of an output plan
+        restricted to the contributions in the bit mask (min implication); keyword-only.
 
     Returns
     -------
@@ -334,105 +425,95 @@ def plan_scalar(system: MamdaniSystem) -> ScalarPlan | None:
 
     Examples
     --------
+    The engine calls it when a system is built; the plan is the system's
+    ``paths.scalar``:
+
     >>> from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable, Triangle
-    >>> from fuzzyslide.scalar import plan_scalar
     >>> terms = {"low": Triangle(-1, 0, 1), "high": Triangle(0, 1, 2)}
     >>> rules = ["if x is low then y is low", "if x is high then y is high"]
     >>> x, y = InputVariable("x", 0, 1, terms), OutputVariable("y", 0, 1, terms)
-    >>> plan_scalar(MamdaniSystem([x], [y], rules)).evaluate([0.5])
+    >>> MamdaniSystem([x], [y], rules).paths.scalar.evaluate([0.5])
     {'y': 0.5}
-    >>> plan_scalar(MamdaniSystem([x], [y], rules, defuzzifier="bisector")) is None
+    >>> MamdaniSystem([x], [y], rules, defuzzifier="bisector").paths.scalar is None
     True
     """
-    if system.conjunction.key not in ("minimum", "product") or system.implication.key not in ("minimum", "product"):
+    if scalar_obstacle(inputs, rules, outputs, conjunction=conjunction, implication=implication):
         return None
-    if any(v.out_of_range != "clip" for v in system.inputs):
-        return None
-    inputs: list[list[_InputTerm]] = []
+    terms_of_inputs: list[list[_InputTerm]] = []
     offset: dict[str, int] = {}
     column = 0
-    for v in system.inputs:
+    for v in inputs:
         offset[v.name] = column
         terms = []
         for _, f in v.terms:
-            if not f.is_piecewise_linear:
-                return None
             xs, ys = (a.tolist() for a in f.vertices())
-            if any(y != 0.0 for y in (ys[0], ys[-1])) or any(b <= a for a, b in itertools.pairwise(xs)):
-                # Shoulders and jumps would need the general membership code: keep it simple.
-                return None
             terms.append(_InputTerm(column, xs[0], xs[-1], xs, ys))
             column += 1
-        inputs.append(terms)
-    index = {v.name: i for i, v in enumerate(system.inputs)}
+        terms_of_inputs.append(terms)
+    return ScalarPlan(
+        lows=[float(v.low) for v in inputs],
+        highs=[float(v.high) for v in inputs],
+        inputs=terms_of_inputs,
+        groups=_rule_groups(inputs, rules, offset),
+        product_and=conjunction == "product",
+        product_implication=implication == "product",
+        outputs=[_output(plan, staircase_of) for plan in outputs],
+    )
+
+
+def _rule_groups(
+    inputs: Sequence[InputVariable], rules: Sequence[Rule], offset: dict[str, int]
+) -> list[tuple[tuple[int, ...], dict[tuple[int, ...], list[int]]]]:
+    """The rules grouped by the inputs they name, then by the term columns (see :class:`ScalarPlan`)."""
+    index = {v.name: i for i, v in enumerate(inputs)}
     grouped: dict[tuple[int, ...], dict[tuple[int, ...], list[int]]] = {}
     place_of: dict[tuple[str, str], tuple[int, int]] = {}
-    for r, rule in enumerate(system.rules):
+    for r, rule in enumerate(rules):
         a = rule.antecedent
-        propositions = [a] if isinstance(a, Proposition) else list(a.operands) if isinstance(a, Connective) else []
-        if not propositions or (isinstance(a, Connective) and a.operator != "and"):
-            return None
-        plain = [p for p in propositions if isinstance(p, Proposition) and not p.hedges]
-        if len(plain) != len(propositions):
-            return None
+        plain = [a] if isinstance(a, Proposition) else list(a.operands)  # type: ignore[union-attr]
         places = []  # (input, column) of each proposition, looked up once per distinct one
         for p in plain:
+            assert isinstance(p, Proposition)  # (scalar_obstacle checked)
             place = place_of.get((p.variable, p.term))
             if place is None:
                 i = index[p.variable]
-                place = place_of[p.variable, p.term] = (i, offset[p.variable] + system.inputs[i].index(p.term))
+                place = place_of[p.variable, p.term] = (i, offset[p.variable] + inputs[i].index(p.term))
             places.append(place)
         sources = tuple(i for i, _ in places)
         columns = tuple(column for _, column in places)
         grouped.setdefault(sources, {}).setdefault(columns, []).append(r)
-    outputs = []
-    for plan in system._default_plans:
-        variable = plan.variable
-        if (
-            plan.exact is None
-            or plan.defuzzifier.key != "centroid"
-            or plan.aggregation.key != "maximum"
-            or plan.exact.degree > 1
-        ):
-            return None
-        pieces = []
-        for _, f in variable.terms:
-            xs, ys = f.vertices()
-            pieces.append([(s.x0, s.y0, s.x1, s.y1) for s in term_segments(xs, ys, variable.low, variable.high, 0)])
-        by_rule: dict[int, list[tuple[int, float]]] = {}
-        for r, t, w in zip(
-            plan.consequent_rule.tolist(),
-            plan.consequent_term.tolist(),
-            (
-                plan.consequent_weight.tolist()
-                if plan.consequent_weight is not None
-                else [1.0] * plan.consequent_rule.size
-            ),
-            strict=True,
-        ):
-            by_rule.setdefault(int(r), []).append((int(t), float(w)))
-        merged = plan.consequent_term[plan.merge_starts] if plan.merge_starts is not None else plan.consequent_term[:0]
-        contribution = {int(t): k for k, t in enumerate(merged.tolist())}
+    return list(grouped.items())
 
-        def staircase(mask: int, plan: _OutputPlan = plan) -> StaircasePlan | None:
-            return system._subplan(plan, mask).staircase
 
-        outputs.append(
-            _Output(
-                variable.name,
-                float(variable.default),
-                pieces,
-                by_rule,
-                contribution,
-                staircase if plan.staircase is not None else None,
-            )
-        )
-    return ScalarPlan(
-        lows=[float(v.low) for v in system.inputs],
-        highs=[float(v.high) for v in system.inputs],
-        inputs=inputs,
-        groups=list(grouped.items()),
-        product_and=system.conjunction.key == "product",
-        product_implication=system.implication.key == "product",
-        outputs=outputs,
+def _output(plan: _OutputPlan, staircase_of: Callable[[_OutputPlan, int], StaircasePlan | None]) -> _Output:
+    """The one-point path's record of one output plan."""
+    variable = plan.variable
+    pieces = []
+    for _, f in variable.terms:
+        xs, ys = f.vertices()
+        pieces.append([(s.x0, s.y0, s.x1, s.y1) for s in term_segments(xs, ys, variable.low, variable.high, 0)])
+    by_rule: dict[int, list[tuple[int, float]]] = {}
+    for r, t, w in zip(
+        plan.consequent_rule.tolist(),
+        plan.consequent_term.tolist(),
+        (plan.consequent_weight.tolist() if plan.consequent_weight is not None else [1.0] * plan.consequent_rule.size),
+        strict=True,
+    ):
+        by_rule.setdefault(int(r), []).append((int(t), float(w)))
+    merged = plan.consequent_term[plan.merge_starts] if plan.merge_starts is not None else plan.consequent_term[:0]
+    contribution = {int(t): k for k, t in enumerate(merged.tolist())}
+
+    def staircase(mask: int) -> StaircasePlan:
+        found = staircase_of(plan, mask)
+        # A restriction of a staircase plan keeps its variable, integration and operators: a staircase too.
+        assert found is not None
+        return found
+
+    return _Output(
+        variable.name,
+        float(variable.default),
+        pieces,
+        by_rule,
+        contribution,
+        staircase if plan.staircase is not None else None,
     )

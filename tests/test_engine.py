@@ -1,4 +1,8 @@
-"""The engine: building, input handling, range policies, defaults, details, properties."""
+"""The engine: building, input handling, range policies, defaults, details, properties.
+
+The one-point path has its tests in ``test_scalar.py``, the cell path in ``test_cells.py``,
+the choice between the paths in ``test_strategy.py``.
+"""
 
 from __future__ import annotations
 
@@ -21,7 +25,7 @@ from fuzzyslide import (
 )
 from fuzzyslide.membership import MembershipFunction
 from fuzzyslide.paper import paper_system
-from tests.strategies import conjunctive_systems, piecewise_terms, two_input_systems
+from tests.strategies import piecewise_terms, two_input_systems
 
 ROUNDING = 1e-12
 """Two evaluations of the same exact arithmetic in different batch layouts."""
@@ -186,39 +190,6 @@ def test_batch_equals_scalar_loop(system: MamdaniSystem, points: list[tuple[floa
     np.testing.assert_allclose(batch, loop, atol=ROUNDING, equal_nan=True)
 
 
-SCALAR_PATH = 1e-12
-"""The plain-Python scalar path against the vectorized engine: the same exact centroid, computed
-with a different order of operations (the output range is 2)."""
-
-
-NORMAL_COORDINATE = st.floats(-1.3, 1.3).map(lambda v: 0.0 if abs(v) < 1e-300 else v) | st.just(float("nan"))
-"""Inputs whose degrees are normal floats (or 0): a sub-normal degree has too few bits for 1e-12."""
-
-
-@given(conjunctive_systems(), st.lists(st.tuples(NORMAL_COORDINATE, NORMAL_COORDINATE), min_size=1, max_size=20))
-def test_scalar_fast_path_equals_the_vectorized_engine(
-    system: MamdaniSystem, points: list[tuple[float, float]]
-) -> None:
-    """Clipped, NaN and no-rule-fired points included; the fast path is taken (not a fallback)."""
-    from fuzzyslide.scalar import plan_scalar
-
-    assert plan_scalar(system) is not None
-    batch = system.evaluate(np.array(points))["z"]
-    loop = np.array([float(system.evaluate({"x": px, "y": py})["z"]) for px, py in points])
-    np.testing.assert_allclose(loop, batch, atol=SCALAR_PATH, equal_nan=True)
-
-
-def test_scalar_fast_path_is_taken_only_where_it_applies() -> None:
-    from fuzzyslide.scalar import plan_scalar
-
-    assert plan_scalar(paper_system()) is not None
-    assert plan_scalar(paper_system(integration="midpoint:1000")) is None
-    assert plan_scalar(paper_system(defuzzifier="bisector")) is None
-    x = InputVariable("x", 0, 1, {"lo": Triangle(0, 0, 1), "hi": Triangle(0, 1, 1)})  # vertical sides
-    y = OutputVariable("y", 0, 1, {"lo": Triangle(0, 0.2, 0.5), "hi": Triangle(0.5, 0.8, 1)})
-    assert plan_scalar(MamdaniSystem([x], [y], ["if x is lo then y is lo", "if x is hi then y is hi"])) is None
-
-
 @given(two_input_systems(), st.floats(-1, 1), st.floats(-1, 1), st.floats(-50, 50))
 def test_centroid_in_universe_and_shift_equivariant(system: MamdaniSystem, px: float, py: float, shift: float) -> None:
     value = float(system.evaluate({"x": px, "y": py})["z"])
@@ -250,12 +221,13 @@ def test_exact_agrees_with_fine_midpoint_on_random_systems(system: MamdaniSystem
 
 
 def test_chunking_does_not_change_results(monkeypatch: pytest.MonkeyPatch) -> None:
-    import fuzzyslide.engine as engine
+    from fuzzyslide.engine import strategy
 
     system = paper_system()
     points = np.random.default_rng(3).uniform(-1, 1, (500, 2))
     whole = system.evaluate(points)["u"]
-    monkeypatch.setattr(engine, "MEMORY_BUDGET", 1000)
+    monkeypatch.setattr(strategy, "MEMORY_BUDGET", 1000)
+    assert strategy.chunk_size(system._cost) < 500  # chunked indeed
     chunked = system.evaluate(points)["u"]
     np.testing.assert_allclose(chunked, whole, atol=1e-15)
 
@@ -341,17 +313,18 @@ def test_exact_centroid_of_a_clipped_triangle_at_any_level(level: float) -> None
 
 @settings(max_examples=60, deadline=None)
 @given(two_input_systems(aggregation="maximum"), st.integers(0, 2**32 - 1))
+@pytest.mark.slow
 def test_grouped_exact_path_equals_the_dense_one(system: MamdaniSystem, seed: int) -> None:
     """From SPARSE_MIN_POINTS points on, exact max-aggregated outputs are integrated in groups
     of points with the same active terms; small batches take the dense path over all terms."""
     from unittest import mock
 
-    from fuzzyslide import engine
+    from fuzzyslide.engine import strategy
 
-    points = np.random.default_rng(seed).uniform(-1.2, 1.2, (4 * engine.SPARSE_MIN_POINTS, 2))
-    small = engine.SPARSE_MIN_POINTS // 4
-    with mock.patch.object(engine, "SPARSE_MIN_TERMS", 1):  # group even these small outputs
-        grouped = system.evaluate(points)["z"]
+    points = np.random.default_rng(seed).uniform(-1.2, 1.2, (4 * strategy.SPARSE_MIN_POINTS, 2))
+    small = strategy.SPARSE_MIN_POINTS // 4
+    with mock.patch.object(strategy, "SPARSE_MIN_TERMS", 1):  # group even these small outputs
+        grouped = system.evaluate(points, strategy="dense")["z"]
         dense = np.concatenate([system.evaluate(points[k : k + small])["z"] for k in range(0, len(points), small)])
     np.testing.assert_allclose(grouped, dense, atol=ROUNDING, equal_nan=True)
 
@@ -389,118 +362,6 @@ def test_staircase_totals_equal_the_sorted_breakpoint_integration(
     scale = np.maximum(expected_area, 0.0)
     assert np.all(np.abs(area - expected_area) <= STAIRCASE_AGREEMENT * scale)
     assert np.all(np.abs(moment - expected_moment) <= STAIRCASE_AGREEMENT * scale)  # |x| <= 1 on the universe
-
-
-def test_a_degree_near_a_foot_keeps_its_relative_accuracy_on_the_scalar_path() -> None:
-    """y = 0 is 3.6e-262 inside the foot of B: the degree is 3.6e-262 / (1 + 3.6e-262), not 0.
-    Clipped that low, the left-shouldered output term is a slab of width 0.2 (centroid 0.1);
-    the scalar path once measured the degree from the far vertex, got 0 and no rule fired."""
-    foot = 3.6241915885520126e-262
-    x = InputVariable("x", -1, 1, {"A": Triangle(-0.5, 0.0, 0.5)})
-    y = InputVariable("y", -1, 1, {"B": Triangle(-1.5, -1.0, foot)})
-    z = OutputVariable("z", -1, 1, {"C": Triangle(0.0, 0.0, 0.2)})
-    system = MamdaniSystem([x, y], [z], ["if x is A and y is B then z is C"])
-    assert system._scalar is not None
-    assert float(system.evaluate({"x": 0.0, "y": 0.0})["z"]) == pytest.approx(0.1, abs=ROUNDING)
-    assert system.evaluate(np.array([[0.0, 0.0]]))["z"][0] == pytest.approx(0.1, abs=ROUNDING)
-
-
-def _support_ends(system: MamdaniSystem, index: int) -> list[float]:
-    from fuzzyslide.cells import support
-
-    v = system.inputs[index]
-    return [e for _, f in v.terms for e in support(f) if v.low <= e <= v.high]
-
-
-@given(conjunctive_systems(), st.integers(0, 2**32 - 1))
-def test_batches_grouped_by_input_cell_equal_the_dense_path(system: MamdaniSystem, seed: int) -> None:
-    """Large batches of AND rules are grouped by the cells of the input terms' supports
-    (fuzzyslide.cells); the points include the supports' ends themselves, NaN and clipped ones.
-    Min implication integrates by StaircasePlan, product by sorted breakpoints."""
-    from unittest import mock
-
-    from fuzzyslide import engine
-
-    rng = np.random.default_rng(seed)
-    n = engine.CELL_MIN_POINTS
-    points = rng.uniform(-1.2, 1.2, (n, 2))
-    ends_x, ends_y = _support_ends(system, 0), _support_ends(system, 1)
-    for column, ends in ((0, ends_x), (1, ends_y)):
-        if ends:
-            on_end = rng.random(n) < 0.3
-            points[on_end, column] = rng.choice(ends, on_end.sum())
-    points[:3] = [[math.nan, 0.0], [0.0, math.nan], [2.0, -2.0]]
-    with mock.patch.object(engine, "CELL_MIN_GROUP", 1):
-        cells = system.evaluate(points)["z"]
-    with mock.patch.object(engine, "CELL_MIN_POINTS", 10 * n):
-        dense = system.evaluate(points)["z"]
-    np.testing.assert_allclose(cells, dense, atol=ROUNDING, equal_nan=True)
-
-
-def test_the_paper_system_takes_the_cell_path_for_large_batches() -> None:
-    """The 121-rule table is what the cell path is for: check it is taken, not silently skipped."""
-    from unittest import mock
-
-    from fuzzyslide import engine
-
-    system = paper_system()
-    grid = np.linspace(-1, 1, 201)
-    x, y = np.meshgrid(grid, grid, indexing="ij")
-    returned = []
-
-    def spy(self: MamdaniSystem, *args: object) -> object:
-        returned.append(original(self, *args))
-        return returned[-1]
-
-    original = MamdaniSystem._by_cells
-    with mock.patch.object(MamdaniSystem, "_by_cells", spy):
-        value = system.evaluate({"s": x, "ds": y})["u"]
-    assert len(returned) == 1 and returned[0] is not None
-    with mock.patch.object(engine, "CELL_MIN_POINTS", 10**9):
-        np.testing.assert_allclose(value, system.evaluate({"s": x, "ds": y})["u"], atol=ROUNDING)
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_cell_path_with_three_inputs_and_rules_naming_some_of_them(seed: int) -> None:
-    """Cell codes combine one code per input (strides); rules may name one, two or three inputs;
-    input terms may have vertical sides, and points lie on the supports' ends."""
-    import itertools
-    from unittest import mock
-
-    from fuzzyslide import Trapezoid, engine
-
-    rng = np.random.default_rng(seed)
-    inputs = []
-    for i in range(3):
-        terms: dict[str, MembershipFunction] = {}
-        for t in range(int(rng.integers(2, 5))):
-            a, b, c = sorted(rng.uniform(-1.3, 1.3, 3))
-            shape = rng.integers(4)  # vertical sides too: a term may be non-zero at its support's end
-            terms[f"T{t}"] = [Triangle(a, b, c), Trapezoid(a, b, (b + c) / 2, c), Triangle(a, a, c), Triangle(a, c, c)][
-                shape
-            ]
-        inputs.append(InputVariable(f"x{i}", -1, 1, terms))
-    z = OutputVariable("z", -1, 1, {f"C{k}": Triangle(*sorted(rng.uniform(-1.2, 1.2, 3))) for k in range(4)})
-    rules = []
-    for combo in itertools.product(*[v.term_names for v in inputs]):
-        if rng.random() < 0.4:
-            named = sorted(rng.choice(3, int(rng.integers(1, 4)), replace=False))
-            condition = " and ".join(f"x{i} is {combo[i]}" for i in named)
-            rules.append(f"if {condition} then z is C{rng.integers(0, 4)}")
-    rules.append("if x0 is T0 and x1 is T0 and x2 is T0 then z is C0")
-    system = MamdaniSystem(inputs, [z], rules, implication=["minimum", "product"][seed % 2])
-    assert system._cells is not None
-    points = rng.uniform(-1.2, 1.2, (engine.CELL_MIN_POINTS, 3))
-    for column in range(3):  # a third of the points exactly on the supports' ends
-        ends = _support_ends(system, column)
-        if ends:
-            on_end = rng.random(len(points)) < 0.3
-            points[on_end, column] = rng.choice(ends, on_end.sum())
-    with mock.patch.object(engine, "CELL_MIN_GROUP", 1):
-        cells = system.evaluate(points)["z"]
-    with mock.patch.object(engine, "CELL_MIN_POINTS", 10 * len(points)):
-        dense = system.evaluate(points)["z"]
-    np.testing.assert_allclose(cells, dense, atol=ROUNDING, equal_nan=True)
 
 
 def test_a_system_whose_only_rule_is_invalid_is_a_build_error_not_an_index_error() -> None:
