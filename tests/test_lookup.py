@@ -88,9 +88,9 @@ def test_tolerance_picks_the_smallest_grid() -> None:
 
 
 def test_unreachable_tolerance_is_an_error(monkeypatch: pytest.MonkeyPatch) -> None:
-    import fuzzyslide.lookup as lookup
+    import fuzzyslide.lookup.compiler as compiler  # where compile_lookup reads it
 
-    monkeypatch.setattr(lookup, "TOLERANCE_GRIDS", (3, 5))
+    monkeypatch.setattr(compiler, "TOLERANCE_GRIDS", (3, 5))
     with pytest.raises(ParameterError, match=r"no uniform grid up to 5x5 reaches tolerance 1e-09"):
         compile_lookup(paper_system(), tolerance=1e-9, refinement=2)
 
@@ -141,6 +141,7 @@ def test_shipped_table1_lookup_is_fresh(capsys: pytest.CaptureFixture[str]) -> N
     )
 
 
+@pytest.mark.slow
 def test_edit_check_recompile_compare(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The issue's user path: edit a cell, --check says stale, compile regenerates, compare shows where."""
     source = tmp_path / "t1.toml"
@@ -225,6 +226,7 @@ def test_c_header_matches_python(tmp_path: Path) -> None:
     np.testing.assert_allclose(ours, table.evaluate(points)["u"], atol=C_AGREEMENT, rtol=0)
 
 
+@pytest.mark.slow
 def test_evaluating_commands_accept_lookups(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     lookup = str(RULEBASES / "paper-table2.csv")
     assert main(["eval", lookup, "--input", "s=-1", "--input", "ds=1"]) == 0

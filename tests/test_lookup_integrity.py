@@ -233,6 +233,7 @@ def test_the_shipped_lookups_carry_their_digest() -> None:
 # --------------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_commands_refuse_an_edited_lookup_unless_no_verify(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     _, lookup = _compiled(tmp_path)
     _edit_value(lookup)
@@ -404,6 +405,7 @@ def test_system_digest_ignores_the_file_but_not_the_system() -> None:
 
 
 @pytest.mark.parametrize("chunk", [3, 7, 500, 6561])
+@pytest.mark.slow
 def test_the_chunked_measurement_is_the_unchunked_one(chunk: int) -> None:
     # linspace integration: the engine's results do not depend on the batch, bit for bit, so
     # chunks must find the same maximum at the same point (the paper's map is odd: its maximum
@@ -458,6 +460,7 @@ def test_compile_reports_progress_to_the_end() -> None:
     assert calls[-1][0] == calls[-1][1] and [d for d, _ in calls] == sorted(d for d, _ in calls)
 
 
+@pytest.mark.slow
 def test_compile_of_a_large_grid_runs_in_bounded_memory(tmp_path: Path) -> None:
     """A regression (one evaluation of the whole refined grid) fails here instead of eating memory."""
     out = tmp_path / "big.csv"
