@@ -128,6 +128,7 @@ def _compare(path: Path, system: MamdaniSystem) -> str:
     return how
 
 
+@pytest.mark.slow
 def test_conformance_walk_mamdani(capsys: pytest.CaptureFixture[str]) -> None:
     """Every Mamdani .fcl of fuzzylite's examples: the .fld outputs to 1e-6 of the range, or a refusal naming
     the feature.  The refusals are exactly the chained systems (an output in a condition in the .fll too)."""
@@ -456,6 +457,7 @@ _INSERTS = ["(", ")", ";", ":", ":=", "..", "(*", "*)", "/*", "\n", ",", "|", "R
 
 
 @given(st.sampled_from(["paper", "jfuzzylogic"]), st.data())
+@pytest.mark.slow
 def test_mutated_files_give_a_system_or_a_rule_base_error(seed: str, data: st.DataObject) -> None:
     """Deleted bytes, inserted punctuation or keywords, hostile numbers and names: never another exception."""
     from tests.strategies import HOSTILE_IDENTIFIERS, HOSTILE_NUMBERS
@@ -621,6 +623,7 @@ def _agree(a: MamdaniSystem, b: MamdaniSystem, *, low: float = -1.5, high: float
 
 
 @given(fcl_systems())
+@pytest.mark.slow
 def test_toml_fcl_toml_round_trip_keeps_the_system(system: MamdaniSystem) -> None:
     native = loads(dumps(system))
     back = loads(dumps(loads_fcl(dumps_fcl(native), integration=str(system.integration))))

@@ -32,7 +32,9 @@ contract:
 
 Failures still open are documented by the ``xfail(strict=True)`` cases of
 :data:`REPRODUCERS` (each a seed, mutations and a command), so that the suite is green and
-says what remains.
+says what remains; none is open.  The failures found here and fixed are the cases of
+:data:`FIXED`, run unfiltered with the messages they must give, and the regression tests
+after them.
 """
 
 from __future__ import annotations
@@ -186,6 +188,7 @@ RULEBASE_SEEDS = (
 LOOKUP_SEEDS = ("paper-table2.csv", "table1.lookup.csv", "paper.json")
 
 
+@pytest.mark.slow
 def test_the_seeds_are_valid_and_keep_the_contract() -> None:
     assert sorted(seeds()) == sorted(RULEBASE_SEEDS + LOOKUP_SEEDS)
     for name in RULEBASE_SEEDS + LOOKUP_SEEDS:
@@ -566,24 +569,28 @@ any_edits = st.lists(st.one_of(byte_mutations(), token_mutations()), min_size=1,
 
 @settings(deadline=None)
 @given(name=st.sampled_from(RULEBASE_SEEDS), mutations=few_byte_edits)
+@pytest.mark.slow
 def test_rule_bases_mutated_byte_wise(name: str, mutations: list[Mutation]) -> None:
     examine(seeds()[name], mutations)
 
 
 @settings(deadline=None)
 @given(name=st.sampled_from(RULEBASE_SEEDS), mutations=few_token_edits)
+@pytest.mark.slow
 def test_rule_bases_mutated_token_wise(name: str, mutations: list[Mutation]) -> None:
     examine(seeds()[name], mutations)
 
 
 @settings(deadline=None)
 @given(name=st.sampled_from(LOOKUP_SEEDS), mutations=few_byte_edits)
+@pytest.mark.slow
 def test_lookups_mutated_byte_wise(name: str, mutations: list[Mutation]) -> None:
     examine(seeds()[name], mutations)
 
 
 @settings(deadline=None)
 @given(name=st.sampled_from(LOOKUP_SEEDS), mutations=few_token_edits)
+@pytest.mark.slow
 def test_lookups_mutated_token_wise(name: str, mutations: list[Mutation]) -> None:
     examine(seeds()[name], mutations)
 
@@ -594,6 +601,7 @@ def test_lookups_mutated_token_wise(name: str, mutations: list[Mutation]) -> Non
     index=st.integers(0, 1 << 10),
     replacement=st.sampled_from(HOSTILE_NUMBERS),
 )
+@pytest.mark.slow
 def test_a_refused_number_is_located(name: str, index: int, replacement: str) -> None:
     """One number made hostile: if the file is refused, the message says where (line or key)."""
     examine(seeds()[name], [Mutation("number", (index, replacement))], located=True)
@@ -605,6 +613,7 @@ POINTS = b"s,ds\n0,0\n-0.5,0.25\n1,-1\n0.3,nan\n"
 
 @settings(deadline=None)
 @given(mutations=st.lists(st.one_of(byte_mutations(), token_mutations()), min_size=1, max_size=3))
+@pytest.mark.slow
 def test_points_csv_mutated(mutations: list[Mutation]) -> None:
     """``eval --csv``: the points file mutated; exit 0 with sane rows, or 2 naming the points file."""
     system = _seed_object("table1.toml")
@@ -759,6 +768,7 @@ def _run_bounded(sample: bool) -> None:
     assert not broken, "\n\n".join(f"{case}: {kind}\n{detail}" for case, kind, detail in broken)
 
 
+@pytest.mark.slow
 def test_number_inflating_mutations_in_a_bounded_process() -> None:
     """A sample (every third integer, two values); the full set is the slow test below."""
     _run_bounded(sample=True)
@@ -1157,6 +1167,7 @@ def test_check_of_an_edited_lookup_without_a_source_says_both(tmp_path: Path) ->
     ]
 
 
+@pytest.mark.slow
 def test_a_closed_stderr_ends_quietly_with_141(tmp_path: Path) -> None:
     """Observation (a): ``fuzzyslide ... 2>&1 | head -4`` with the reader gone exited 1 (the error
     message itself raised BrokenPipeError): now 141, as a closed stdout gives, and nothing more."""
