@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from hypothesis import strategies as st
 
@@ -15,7 +15,24 @@ from fuzzyslide import (
     Trapezoid,
     Triangle,
 )
-from fuzzyslide.membership import MembershipFunction
+from fuzzyslide.membership import (
+    Bell,
+    Concave,
+    Cosine,
+    DifferenceOfSigmoids,
+    Gaussian,
+    MembershipFunction,
+    PiecewiseLinear,
+    PiShape,
+    ProductOfSigmoids,
+    Ramp,
+    Rectangle,
+    Sigmoid,
+    Spike,
+    SShape,
+    TwoSidedGaussian,
+    ZShape,
+)
 
 finite = st.floats(min_value=-100.0, max_value=100.0, allow_nan=False, allow_infinity=False)
 degree = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
@@ -127,6 +144,171 @@ def conjunctive_systems(draw: st.DrawFn) -> MamdaniSystem:
         rules,
         conjunction=draw(st.sampled_from(["minimum", "product"])),
         implication=draw(st.sampled_from(["minimum", "product"])),
+    )
+
+
+# --------------------------------------------------------------------------------------
+# Every shape, operator and hedge a file format writes (tests/test_fis.py, tests/test_fll.py)
+# --------------------------------------------------------------------------------------
+
+_centre = st.floats(-1.0, 1.0)
+_width = st.floats(0.05, 1.0)
+_slope = st.floats(2.0, 30.0) | st.floats(-30.0, -2.0)
+
+
+def _ordered_points(count: int) -> st.SearchStrategy[list[float]]:
+    """``count`` increasing points overlapping [-1, 1], at least 0.05 apart (no zero-width ramp)."""
+    return st.tuples(st.floats(-1.3, 0.9), st.lists(_width, min_size=count - 1, max_size=count - 1)).map(
+        lambda start_steps: [start_steps[0] + sum(start_steps[1][:k]) for k in range(count)]
+    )
+
+
+def _two_distinct() -> st.SearchStrategy[tuple[float, float]]:
+    return st.tuples(_centre, _width, st.booleans()).map(lambda a: (a[0], a[0] + a[1]) if a[2] else (a[0] + a[1], a[0]))
+
+
+MATLAB_SHAPES: dict[str, st.SearchStrategy[MembershipFunction]] = {
+    "Triangle": _ordered_points(3).map(lambda p: Triangle(*p)),
+    "Trapezoid": _ordered_points(4).map(lambda p: Trapezoid(*p)),
+    "Gaussian": st.builds(Gaussian, _centre, _width),
+    "TwoSidedGaussian": st.builds(TwoSidedGaussian, _centre, _width, _centre, _width),
+    "Bell": st.builds(Bell, _centre, _width, st.floats(0.5, 4.0)),
+    "Sigmoid": st.builds(Sigmoid, _centre, _slope),
+    "DifferenceOfSigmoids": _ordered_points(2).flatmap(
+        lambda p: st.builds(DifferenceOfSigmoids, st.just(p[0]), _slope, st.just(p[1]), _slope)
+    ),
+    "ProductOfSigmoids": _ordered_points(2).flatmap(
+        lambda p: st.builds(ProductOfSigmoids, st.just(p[0]), _slope, st.just(p[1]), _slope)
+    ),
+    "SShape": _ordered_points(2).map(lambda p: SShape(*p)),
+    "ZShape": _ordered_points(2).map(lambda p: ZShape(*p)),
+    "PiShape": _ordered_points(4).map(lambda p: PiShape(*p)),
+    "Ramp": _two_distinct().map(lambda p: Ramp(*p)),  # rising (linsmf) and falling (linzmf)
+}
+"""A strategy per membership class MATLAB's ``.fis`` has a type for (height 1, which is all it writes)."""
+
+_height = st.sampled_from([1.0, 0.5, 0.75])
+
+
+def _with_height(shapes: st.SearchStrategy[MembershipFunction]) -> st.SearchStrategy[MembershipFunction]:
+    return st.tuples(shapes, _height).map(lambda pair: replace(pair[0], height=pair[1]))
+
+
+def _piecewise_linear() -> st.SearchStrategy[MembershipFunction]:
+    points = st.integers(2, 5).flatmap(
+        lambda n: st.tuples(_ordered_points(n), st.lists(degree, min_size=n, max_size=n))
+    )
+    return points.map(lambda xy: PiecewiseLinear(tuple(zip(xy[0], xy[1], strict=True))))
+
+
+FLL_SHAPES: dict[str, st.SearchStrategy[MembershipFunction]] = {
+    **{name: _with_height(shapes) for name, shapes in MATLAB_SHAPES.items()},
+    "Rectangle": _with_height(_ordered_points(2).map(lambda p: Rectangle(*p))),
+    "Spike": _with_height(st.builds(Spike, _centre, _width)),
+    "Cosine": _with_height(st.builds(Cosine, _centre, _width)),
+    "Concave": _with_height(_two_distinct().map(lambda p: Concave(*p))),
+    "PiecewiseLinear": _with_height(_piecewise_linear()),
+}
+"""A strategy per membership class fuzzylite's FLL has a class for (``Discrete``: PiecewiseLinear), heights drawn."""
+
+MATLAB_METHODS = {
+    "conjunction": ("minimum", "product"),
+    "disjunction": ("maximum", "probabilistic_sum"),
+    "implication": ("minimum", "product"),
+    "aggregation": ("maximum", "sum", "probabilistic_sum"),
+    "defuzzifier": ("centroid", "bisector", "mean_of_maximum", "smallest_of_maximum", "largest_of_maximum"),
+}
+"""Each setting's values ``.fis`` writes (AndMethod min/prod, ..., DefuzzMethod centroid .. lom)."""
+
+
+def _fll_methods() -> dict[str, tuple[str, ...]]:
+    from fuzzyslide.defuzzify import DEFUZZIFIERS
+    from fuzzyslide.norms import AGGREGATIONS, IMPLICATIONS, S_NORMS, T_NORMS
+
+    return {
+        "conjunction": tuple(T_NORMS),
+        "disjunction": tuple(S_NORMS),
+        "implication": tuple(IMPLICATIONS),
+        "aggregation": tuple(AGGREGATIONS),
+        "defuzzifier": tuple(DEFUZZIFIERS),
+    }
+
+
+def _terms_of(draw: st.DrawFn, prefix: str, shapes: dict[str, st.SearchStrategy[MembershipFunction]]) -> Terms:
+    """2 to 4 terms ``prefix0..``, the first of them of a shape drawn from every shape of the format."""
+    count = draw(st.integers(2, 4))
+    first = draw(st.sampled_from(sorted(shapes)))
+    kinds = [first, *(draw(st.sampled_from(sorted(shapes))) for _ in range(count - 1))]
+    return {f"{prefix}{k}": draw(shapes[kind]) for k, kind in enumerate(kinds)}
+
+
+def _flat_rules(draw: st.DrawFn, inputs: dict[str, Terms], outputs: dict[str, Terms], hedges: list[str]) -> list[str]:
+    """1 to 6 rules: an and/or of propositions on distinct inputs (each maybe hedged), one or more
+    consequents on distinct outputs, maybe weighted."""
+    rules = []
+    for _ in range(draw(st.integers(1, 6))):
+        used = draw(st.lists(st.sampled_from(sorted(inputs)), min_size=1, max_size=len(inputs), unique=True))
+        parts = []
+        for name in used:
+            words = draw(st.lists(st.sampled_from(hedges), max_size=2 if len(hedges) > 1 else 1)) if hedges else []
+            parts.append(f"{name} is {' '.join([*words, draw(st.sampled_from(sorted(inputs[name])))])}")
+        then = draw(st.lists(st.sampled_from(sorted(outputs)), min_size=1, max_size=len(outputs), unique=True))
+        consequents = " and ".join(f"{name} is {draw(st.sampled_from(sorted(outputs[name])))}" for name in then)
+        weight = draw(st.sampled_from(["", " with 0.5", " with 0.25", " with 1e-05"]))
+        rules.append(f"if {draw(st.sampled_from([' and ', ' or '])).join(parts)} then {consequents}{weight}")
+    return rules
+
+
+@st.composite
+def matlab_systems(draw: st.DrawFn) -> MamdaniSystem:
+    """Systems ``.fis`` can hold: x, y on [-1, 1] (clipped), one or two outputs, every MATLAB shape
+    and method, flat and/or rules with ``not``, multi-output consequents and weights."""
+    inputs = {name: _terms_of(draw, name.upper(), MATLAB_SHAPES) for name in ("x", "y")}
+    outputs = {name: _terms_of(draw, name.upper(), MATLAB_SHAPES) for name in ("z", "w")[: draw(st.integers(1, 2))]}
+    settings = {role: draw(st.sampled_from(values)) for role, values in MATLAB_METHODS.items()}
+    return MamdaniSystem(
+        [InputVariable(name, -1, 1, terms, out_of_range="clip") for name, terms in inputs.items()],
+        [OutputVariable(name, -1, 1, terms) for name, terms in outputs.items()],
+        _flat_rules(draw, inputs, outputs, ["not"]),
+        name=draw(st.sampled_from(["", "drawn", "a system"])),
+        integration="linspace:101",  # MATLAB's (exact needs piecewise-linear outputs, and lom etc. plain ones)
+        **settings,
+    )
+
+
+@st.composite
+def fll_systems(draw: st.DrawFn) -> MamdaniSystem:
+    """Systems FLL can hold: every fuzzylite shape (heights too), every operator and defuzzifier
+    (aggregation and defuzzifier per output), every hedge, clipped or unclipped inputs, defaults."""
+    from fuzzyslide.hedges import HEDGES
+
+    methods = _fll_methods()
+    inputs = {name: _terms_of(draw, name.upper(), FLL_SHAPES) for name in ("x", "y")}
+    outputs = {name: _terms_of(draw, name.upper(), FLL_SHAPES) for name in ("z", "w")[: draw(st.integers(1, 2))]}
+    return MamdaniSystem(
+        [
+            InputVariable(name, -1, 1, terms, out_of_range=draw(st.sampled_from(["clip", "none"])))
+            for name, terms in inputs.items()
+        ],
+        [
+            OutputVariable(
+                name,
+                -1,
+                1,
+                terms,
+                default=draw(st.sampled_from([float("nan"), 0.0, -0.5])),
+                aggregation=draw(st.sampled_from([None, *methods["aggregation"]])),
+                defuzzifier=draw(st.sampled_from([None, *methods["defuzzifier"]])),
+            )
+            for name, terms in outputs.items()
+        ],
+        _flat_rules(draw, inputs, outputs, sorted(HEDGES)),
+        name=draw(st.sampled_from(["", "drawn"])),
+        description=draw(st.sampled_from(["", "a drawn system"])),
+        **{role: draw(st.sampled_from(methods[role])) for role in ("conjunction", "disjunction", "implication")},
+        aggregation=draw(st.sampled_from(methods["aggregation"])),
+        defuzzifier=draw(st.sampled_from(methods["defuzzifier"])),
+        integration="midpoint:200",  # fuzzylite's kind (exact needs piecewise-linear outputs and min/max/sum)
     )
 
 

@@ -49,6 +49,7 @@ def _agree(a: MamdaniSystem, b: MamdaniSystem, seed: int = 0) -> None:
 
 
 @given(two_input_systems())
+@pytest.mark.slow
 def test_native_round_trip(system: MamdaniSystem) -> None:
     back = loads(dumps(system))
     _same_numbers(system, back)

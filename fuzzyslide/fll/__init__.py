@@ -19,195 +19,19 @@ from __future__ import annotations
 import math
 import os
 from pathlib import Path
-from typing import Any
 
-from ._io import atomic_write_text, read_input_text
-from .engine import MamdaniSystem
-from .errors import BuildError, FuzzySlideError, RuleBaseError
-from .membership import (
-    Bell,
-    Concave,
-    Cosine,
-    DifferenceOfSigmoids,
-    Gaussian,
-    MembershipFunction,
-    PiecewiseLinear,
-    PiShape,
-    ProductOfSigmoids,
-    Ramp,
-    Rectangle,
-    Sigmoid,
-    Spike,
-    SShape,
-    Trapezoid,
-    Triangle,
-    TwoSidedGaussian,
-    ZShape,
-)
-from .norms import lookup
-from .rules import (
-    Rule,
-    collapse_similar,
-    locate_build_problems,
-    merge_repeated,
-    propositions,
-    rule_problems,
-    statement_word_problem,
-)
-from .variable import InputVariable, OutputVariable, universe_problem
+from .._io import atomic_write_text, read_input_text
+from ..engine import MamdaniSystem
+from ..errors import BuildError, FuzzySlideError, RuleBaseError
+from ..membership import MembershipFunction, PiecewiseLinear
+from ..rules import collapse_similar, locate_build_problems, propositions, statement_word_problem
+from .sections import _DEFUZZIFIERS, _NORMS, _TERMS, _FllReader, _line_order, _Problems, _scan_fll
 
 __all__ = ["read_fll", "write_fll"]
 
-# FLL class -> (fuzzyslide class, order of FLL parameters as fuzzyslide field names).
-_TERMS: dict[str, tuple[type[MembershipFunction], tuple[str, ...]]] = {
-    "Triangle": (Triangle, ("left", "peak", "right")),
-    "Trapezoid": (Trapezoid, ("left", "left_top", "right_top", "right")),
-    "Gaussian": (Gaussian, ("mean", "sigma")),
-    "GaussianProduct": (TwoSidedGaussian, ("left_mean", "left_sigma", "right_mean", "right_sigma")),
-    "Bell": (Bell, ("center", "width", "slope")),
-    "Sigmoid": (Sigmoid, ("inflection", "slope")),
-    "SigmoidDifference": (DifferenceOfSigmoids, ("left", "rising", "falling", "right")),
-    "SigmoidProduct": (ProductOfSigmoids, ("left", "rising", "falling", "right")),
-    "SShape": (SShape, ("start", "end")),
-    "ZShape": (ZShape, ("start", "end")),
-    "PiShape": (PiShape, ("left", "left_top", "right_top", "right")),
-    "Ramp": (Ramp, ("start", "end")),
-    "Rectangle": (Rectangle, ("start", "end")),
-    "Spike": (Spike, ("center", "width")),
-    "Cosine": (Cosine, ("center", "width")),
-    "Concave": (Concave, ("inflection", "end")),
-}
 _CLASS_OF = {cls: (name, order) for name, (cls, order) in _TERMS.items()}
-
-_NORMS = {
-    "Minimum": "minimum",
-    "AlgebraicProduct": "product",
-    "BoundedDifference": "bounded_difference",
-    "DrasticProduct": "drastic_product",
-    "EinsteinProduct": "einstein_product",
-    "HamacherProduct": "hamacher_product",
-    "NilpotentMinimum": "nilpotent_minimum",
-    "Maximum": "maximum",
-    "AlgebraicSum": "probabilistic_sum",
-    "BoundedSum": "bounded_sum",
-    "DrasticSum": "drastic_sum",
-    "EinsteinSum": "einstein_sum",
-    "HamacherSum": "hamacher_sum",
-    "NilpotentMaximum": "nilpotent_maximum",
-    "UnboundedSum": "sum",
-}
 _NORM_NAMES = {v: k for k, v in _NORMS.items()}
-_DEFUZZIFIERS = {
-    "Centroid": "centroid",
-    "Bisector": "bisector",
-    "MeanOfMaximum": "mean_of_maximum",
-    "SmallestOfMaximum": "smallest_of_maximum",
-    "LargestOfMaximum": "largest_of_maximum",
-    "WeightedAverage": "weighted_average",
-}
 _DEFUZZIFIER_NAMES = {v: k for k, v in _DEFUZZIFIERS.items()}
-_SECTION_KEYS = {
-    "Engine": ("description",),
-    "InputVariable": ("description", "enabled", "range", "lock-range", "term"),
-    "OutputVariable": (
-        "description",
-        "enabled",
-        "range",
-        "lock-range",
-        "aggregation",
-        "defuzzifier",
-        "default",
-        "lock-previous",
-        "term",
-    ),
-    "RuleBlock": ("description", "enabled", "conjunction", "disjunction", "implication", "activation", "rule"),
-}
-"""The keys fuzzylite's FLL importer accepts in each section; it refuses any other (so do we)."""
-_ALL_KEYS = {*_SECTION_KEYS, *(key for keys in _SECTION_KEYS.values() for key in keys)}
-
-
-def _line_order(problem: tuple[str, str]) -> int:
-    """Problems in the order of the file: by line ("line 12"), those of no line first."""
-    where = problem[0]
-    return int(where[5:]) if where.startswith("line ") and where[5:].isdigit() else 0
-
-
-def _misplaced_keys(kind: str, label: str, fields: dict[str, list[tuple[int, str]]]) -> list[tuple[str, str]]:
-    """The keys of a section that it does not have, as problems: one per key, however many lines.
-
-    When they are all keys of another kind of section (the ``conjunction:``, ``rule:``, ...
-    lines of a rule block after an output variable), that section's header line was most
-    likely lost: one problem says so.
-    """
-    allowed = _SECTION_KEYS[kind]
-    lines = {key: [number for number, _ in entries] for key, entries in fields.items() if key not in allowed}
-    if not lines:
-        return []
-    numbers = sorted(number for found in lines.values() for number in found)
-    homes = [home for home, keys in _SECTION_KEYS.items() if home != kind and all(key in keys for key in lines)]
-    if homes and len(numbers) > 1:
-        keys = ", ".join(key if len(found) == 1 else f"{key} ({len(found)} lines)" for key, found in lines.items())
-        return [
-            (
-                f"line {numbers[0]}",
-                f"{kind} '{label}' has no keys {keys}: these {len(numbers)} lines, to line {numbers[-1]}, are "
-                f"those of a {' or '.join(homes)}; is the '{homes[0]}:' line missing before line {numbers[0]}?",
-            )
-        ]
-    problems = []
-    for key, found in lines.items():
-        home = next((f"; it is a key of {h}" for h, keys in _SECTION_KEYS.items() if key in keys), "")
-        also = "" if len(found) == 1 else f" (also on {len(found) - 1} more lines, to line {found[-1]})"
-        message = f"'{key}' is not a key of {kind} (expected one of: {', '.join(allowed)}){home}{also}"
-        problems.append((f"line {found[0]}", message))
-    return problems
-
-
-def _operator_ok(family: str, key: str) -> bool:
-    """Whether fuzzyslide's ``key`` is an operator of ``family`` (a t-norm as conjunction, ...)."""
-    try:
-        lookup(family, key)
-    except FuzzySlideError:
-        return False
-    return True
-
-
-def _term(text: str, where: str, problems: list[tuple[str, str]]) -> tuple[str, MembershipFunction] | None:
-    words = text.split()
-    if len(words) < 2:
-        problems.append((where, f"expected 'term: NAME Class parameters...', but found {text!r}"))
-        return None
-    name, kind, raw = words[0], words[1], words[2:]
-    try:
-        numbers = [float(w) for w in raw]
-    except ValueError:
-        problems.append((where, f"term '{name}': expected numbers after '{kind}', but found {' '.join(raw)!r}"))
-        return None
-    try:
-        if kind == "Discrete":
-            height = numbers.pop() if len(numbers) % 2 else 1.0
-            pairs = tuple(zip(numbers[::2], numbers[1::2], strict=True))
-            return name, PiecewiseLinear(pairs, height=height)
-        if kind not in _TERMS:
-            known = ", ".join(sorted([*_TERMS, "Discrete"]))
-            problems.append((where, f"term '{name}': unknown term class '{kind}'; expected one of: {known}"))
-            return None
-        cls, order = _TERMS[kind]
-        if len(numbers) not in (len(order), len(order) + 1):
-            problems.append(
-                (
-                    where,
-                    f"term '{name}': {kind} expects {len(order)} parameters "
-                    f"({', '.join(order)}) and an optional height, but found {len(numbers)}",
-                )
-            )
-            return None
-        height = numbers[len(order)] if len(numbers) > len(order) else 1.0
-        values = dict(zip(order, numbers, strict=False))
-        return name, cls(**values, height=height)
-    except FuzzySlideError as exc:
-        problems.append((where, f"term '{name}': {exc}"))
-        return None
 
 
 def loads_fll(text: str, *, source: str = "<string>", integration: str | None = None) -> MamdaniSystem:
@@ -259,190 +83,26 @@ def loads_fll(text: str, *, source: str = "<string>", integration: str | None = 
     >>> round(float(system.evaluate({"x": 0.0})["y"]), 12)
     0.333333333333
     """
-    problems: list[tuple[str, str]] = []
-    name = description = ""
-    sections: list[tuple[str, str, int, dict[str, list[tuple[int, str]]]]] = []
-    headless = False  # a line at the margin that is no key: a section header mistyped, its variable unknown
-    for number, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split("#", 1)[0].rstrip()
-        if not line.strip():
-            continue
-        key, sep, value = line.strip().partition(":")
-        value = value.strip()
-        if not raw[:1].isspace() and (not sep or key not in _ALL_KEYS):
-            headless = True
-        if not sep:
-            problems.append((f"line {number}", f"expected 'key: value', but found {line.strip()!r}"))
-            continue
-        if not raw[:1].isspace() and key in ("Engine", "InputVariable", "OutputVariable", "RuleBlock"):
-            if key == "Engine":
-                name = value
-            sections.append((key, value, number, {}))
-            continue
-        if not sections:
-            problems.append((f"line {number}", f"'{key}' outside a section (Engine, InputVariable, ...)"))
-            continue
-        sections[-1][3].setdefault(key, []).append((number, value))
-    inputs: list[InputVariable] = []
-    outputs: list[OutputVariable] = []
-    rules: list[Rule] = []
-    blocks: list[list[tuple[int, str]]] = []  # the rule lines of each rule block
-    operators: dict[str, str] = {}
-
-    def single(fields: dict[str, list[tuple[int, str]]], key: str, default: str = "") -> tuple[int, str]:
-        values = fields.get(key)
-        return values[-1] if values else (0, default)
-
-    def norm(fields: dict[str, list[tuple[int, str]]], key: str, target: str) -> None:
-        at, value = single(fields, key, "none")
-        if value in ("", "none"):
-            return
-        mapped = _NORMS.get(value)
-        family = {"conjunction": "t-norm", "disjunction": "s-norm"}.get(key, "implication")
-        if mapped is None or not _operator_ok(family, mapped):
-            known = ", ".join(name for name, k in _NORMS.items() if _operator_ok(family, k))
-            problems.append((f"line {at}", f"{key}: unknown {family} '{value}'; expected one of: {known}"))
-        else:
-            operators[target] = mapped
-
-    known_inputs: dict[str, tuple[str, ...] | None] = {}  # by name: term names, or None if unknown (broken)
-    known_outputs: dict[str, tuple[str, ...] | None] = {}
-    variable_where: dict[str, str] = {}
-    rule_where: list[str] = []
-    for kind, label, start, fields in sections:
-        allowed = _SECTION_KEYS[kind]
-        problems += _misplaced_keys(kind, label, fields)
-        for key in ("enabled", "lock-range", "lock-previous"):
-            at, flag = single(fields, key, "false")
-            if key in allowed and flag not in ("true", "false"):
-                problems.append((f"line {at}", f"{key}: expected true or false, but found {flag!r}"))
-        if kind == "Engine":
-            description = single(fields, "description")[1]
-            continue
-        at, enabled = single(fields, "enabled", "true")
-        if enabled == "false":
-            problems.append((f"line {at}", f"{kind} '{label}' is disabled; fuzzyslide imports enabled parts only"))
-        if kind in ("InputVariable", "OutputVariable"):
-            before = len(problems)
-            at, bounds = single(fields, "range")
-            low = high = math.nan
-            parsed = False
-            try:
-                low, high = (float(v) for v in bounds.split())
-                parsed = True
-            except ValueError:
-                problems.append(
-                    (f"line {at or start}", f"{kind} '{label}': expected 'range: low high', but found {bounds!r}")
-                )
-            if parsed and not (math.isfinite(low) and math.isfinite(high) and low < high):
-                message = f"{kind} '{label}': expected 'range: low high', finite with low < high, but found {bounds!r}"
-                problems.append((f"line {at}", message))
-            elif parsed and universe_problem(low, high) is not None:
-                problems.append((f"line {at}", f"{kind} '{label}': range: {universe_problem(low, high)}"))
-            term_lines = fields.get("term", [])
-            if not term_lines:
-                problems.append(
-                    (f"line {start}", f"{kind} '{label}' has no term: lines; a variable needs at least one")
-                )
-            terms = [_term(v, f"line {n}", problems) for n, v in term_lines]
-            names = [v.split()[0] if v.split() else None for _, v in term_lines]
-            locked = single(fields, "lock-range", "false")[1] == "true"
-            options: dict[str, Any] = {}
-            if kind == "InputVariable":
-                options["out_of_range"] = "clip" if locked else "none"
-            else:
-                at, previous = single(fields, "lock-previous", "false")
-                if previous == "true":
-                    problems.append(
-                        (
-                            f"line {at}",
-                            "lock-previous: true (keep the previous output where no rule fires) is not supported; "
-                            "fuzzyslide gives the default value there",
-                        )
-                    )
-                at, default = single(fields, "default", "nan")
-                try:
-                    options["default"] = float(default)
-                except ValueError:
-                    problems.append((f"line {at}", f"default: expected a number or nan, but found {default!r}"))
-                else:
-                    if math.isinf(options["default"]):
-                        problems.append(
-                            (f"line {at}", f"default: expected a finite number or nan, but found {default!r}")
-                        )
-                defuzz_line, defuzz = single(fields, "defuzzifier", "Centroid")
-                defuzz_name = defuzz.split()[0] if defuzz.split() else "Centroid"
-                if defuzz_name not in _DEFUZZIFIERS:
-                    problems.append(
-                        (
-                            f"line {defuzz_line}",
-                            f"unknown defuzzifier '{defuzz_name}'; expected one of: {', '.join(_DEFUZZIFIERS)}",
-                        )
-                    )
-                else:
-                    options["defuzzifier"] = _DEFUZZIFIERS[defuzz_name]
-                agg_line, aggregation = single(fields, "aggregation", "Maximum")
-                if aggregation not in _NORMS or not _operator_ok("aggregation", _NORMS[aggregation]):
-                    known = ", ".join(name for name, k in _NORMS.items() if _operator_ok("aggregation", k))
-                    message = f"unknown aggregation '{aggregation}'; expected one of: {known}"
-                    problems.append((f"line {agg_line}", message))
-                else:
-                    options["aggregation"] = _NORMS[aggregation]
-            registry = known_inputs if kind == "InputVariable" else known_outputs
-            variable_where.setdefault(label, f"line {start}")
-            # its term names; None (unknown: the rules are not checked against them) if one is unreadable or none given
-            registry[label] = tuple(n for n in names if n is not None) if names and None not in names else None
-            if len(problems) > before:
-                continue  # known by name, broken: the rules using it are checked for their own problems only
-            pairs = [t for t in terms if t is not None]
-            try:
-                if kind == "InputVariable":
-                    inputs.append(InputVariable(label, low, high, pairs, **options))
-                else:
-                    outputs.append(OutputVariable(label, low, high, pairs, **options))
-            except (FuzzySlideError, ValueError) as exc:
-                problems.append((f"line {start}", f"{kind} '{label}': {exc}"))
-        else:
-            norm(fields, "conjunction", "conjunction")
-            norm(fields, "disjunction", "disjunction")
-            norm(fields, "implication", "implication")
-            at, activation = single(fields, "activation", "General")
-            if activation.split()[:1] != ["General"]:
-                problems.append((f"line {at}", f"activation: expected General, but found {activation!r}"))
-            blocks.append(fields.get("rule", []))
-    found: list[tuple[str, str, str]] = []
-    for number, statement in (entry for block in blocks for entry in block):  # after every variable is known
-        try:
-            rule = Rule.parse(statement)
-        except FuzzySlideError as exc:
-            problems.append((f"line {number}", str(exc)))
-            continue
-        found += [
-            (f"line {number}", f"in rule {statement!r}: ", problem)
-            for problem in rule_problems(rule, known_inputs, known_outputs, all_named=not headless)
-        ]
-        rules.append(rule)
-        rule_where.append(f"line {number}")
-    problems += merge_repeated(found)  # one cause failing many rules the same way: said once
-    # What the file lacks, said unless something given for it is broken (and reported): at the
-    # header of the section that should hold it (the rule block, or the engine), or nowhere.
-    starts = {kind: start for kind, _, start, _ in reversed(sections)}
-    engine = f"line {starts['Engine']}" if "Engine" in starts else ""
-    for role, registry in (("InputVariable", known_inputs), ("OutputVariable", known_outputs)):
-        if not registry and not headless:
-            problems.append((engine, f"a system needs at least one {role}, but the file has none"))
-    if not any(blocks) and not any("rule" in fields for *_, fields in sections):
-        found_here = "its RuleBlock has no rule: lines" if blocks else "the file has no RuleBlock"
-        where = f"line {starts['RuleBlock']}" if "RuleBlock" in starts else engine
-        problems.append((where, f"a system needs at least one rule, but {found_here}"))
+    problems: _Problems = []
+    scanned = _scan_fll(text, problems)
+    reader = _FllReader(problems)
+    for section in scanned.sections:
+        reader.section(section)
+    reader.read_rules(scanned.headless)  # after every variable is known
+    reader.check_parts(scanned.sections, scanned.headless)
     if problems:  # in the order of the file, each kind of problem found on many lines said once
         raise RuleBaseError(source, collapse_similar(sorted(problems, key=_line_order)))
+    operators = reader.operators
     if integration is not None:
         operators["integration"] = integration
     try:
-        return MamdaniSystem(inputs, outputs, rules, name=name, description=description, **operators)
+        return MamdaniSystem(
+            reader.inputs, reader.outputs, reader.rules, name=scanned.name, description=reader.description, **operators
+        )
     except BuildError as exc:
-        raise RuleBaseError(source, locate_build_problems(exc.problems, rule_where, variable_where)) from None
+        raise RuleBaseError(
+            source, locate_build_problems(exc.problems, reader.rule_where, reader.variable_where)
+        ) from None
 
 
 def read_fll(path: str | os.PathLike[str], *, integration: str | None = None) -> MamdaniSystem:

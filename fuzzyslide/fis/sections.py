@@ -1,0 +1,472 @@
+"""How :func:`fuzzyslide.fis.loads_fis` reads a MATLAB ``.fis`` text: section by section, every problem with its line.
+
+The text is first sorted into sections (:class:`_FisText`: key lines, ``MFk`` lines and
+rule lines, each with its line number); a :class:`_FisReader` then interprets
+``[System]`` (type, methods, counts), each ``[InputN]``/``[OutputN]`` section (name, range,
+terms: a :class:`_FisVariable`) and each rule line (its indices: a :class:`_RuleLine`),
+collecting every problem on the way, so that one error names them all.  The tables here
+map MATLAB's membership types (with their parameter orders) and method names onto
+fuzzyslide's; :mod:`fuzzyslide.fis` writes with the same tables.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal, NamedTuple
+
+from ..errors import FuzzySlideError
+from ..membership import (
+    Bell,
+    DifferenceOfSigmoids,
+    Gaussian,
+    MembershipFunction,
+    PiShape,
+    ProductOfSigmoids,
+    Ramp,
+    Sigmoid,
+    SShape,
+    Trapezoid,
+    Triangle,
+    TwoSidedGaussian,
+    ZShape,
+)
+from ..rules import Connective, Expression, Proposition, Rule, merge_repeated
+from ..variable import universe_problem
+
+__all__ = ["MAX_FIS_VARIABLES"]
+
+# MATLAB type -> (parameter count, constructor from MATLAB's parameter order).
+_READERS: dict[str, tuple[int, Callable[[list[float]], MembershipFunction]]] = {
+    "trimf": (3, lambda p: Triangle(p[0], p[1], p[2])),
+    "trapmf": (4, lambda p: Trapezoid(p[0], p[1], p[2], p[3])),
+    "gaussmf": (2, lambda p: Gaussian(mean=p[1], sigma=p[0])),
+    "gauss2mf": (4, lambda p: TwoSidedGaussian(p[1], p[0], p[3], p[2])),
+    "gbellmf": (3, lambda p: Bell(center=p[2], width=p[0], slope=p[1])),
+    "sigmf": (2, lambda p: Sigmoid(inflection=p[1], slope=p[0])),
+    "dsigmf": (4, lambda p: DifferenceOfSigmoids(p[1], p[0], p[3], p[2])),
+    "psigmf": (4, lambda p: ProductOfSigmoids(p[1], p[0], p[3], p[2])),
+    "smf": (2, lambda p: SShape(p[0], p[1])),
+    "zmf": (2, lambda p: ZShape(p[0], p[1])),
+    "pimf": (4, lambda p: PiShape(p[0], p[1], p[2], p[3])),
+    "linsmf": (2, lambda p: Ramp(p[0], p[1])),
+    "linzmf": (2, lambda p: Ramp(p[1], p[0])),
+}
+
+
+_AND = {"min": "minimum", "prod": "product"}
+_OR = {"max": "maximum", "probor": "probabilistic_sum"}
+_IMP = {"min": "minimum", "prod": "product"}
+_AGG = {"max": "maximum", "sum": "sum", "probor": "probabilistic_sum"}
+_DEFUZZ = {
+    "centroid": "centroid",
+    "bisector": "bisector",
+    "mom": "mean_of_maximum",
+    "som": "smallest_of_maximum",
+    "lom": "largest_of_maximum",
+}
+
+MAX_FIS_VARIABLES = 1024
+"""Largest ``NumInputs`` / ``NumOutputs`` accepted.  Each variable needs its own section, so a
+real file is bounded by its size; the limit stops a small file from claiming 1e9 variables and
+making the reader loop (and collect one message) per claimed variable.  MATLAB systems have a
+handful of inputs (a rule line holds one index per variable); 1024 is far beyond any real one."""
+
+_MF_LINE = re.compile(r"^MF(\d+)\s*=\s*'([^']*)'\s*:\s*'([^']*)'\s*,\s*\[([^\]]*)\]\s*$")
+_RULE_LINE = re.compile(r"^([-\d\s.]+),([-\d\s.]+)\(\s*([-+\d.eE]+)\s*\)\s*:\s*(\d)\s*$")
+
+_Entry = tuple[int, str]  # a line of the file: its number, and its text or value
+_Problems = list[tuple[str, str]]
+_Variables = list["_FisVariable | None"]
+
+
+def _unquote(value: str) -> str:
+    value = value.strip()
+    return value[1:-1] if len(value) >= 2 and value[0] == value[-1] == "'" else value
+
+
+class _FisText(NamedTuple):
+    """The lines of a ``.fis`` text sorted by section, before any of them is interpreted."""
+
+    sections: dict[str, dict[str, _Entry]]  # Key=value lines by section (System, Input1, ...), values raw
+    mfs: dict[str, list[_Entry]]  # the MFk=... lines of each section, in file order
+    rule_lines: list[_Entry]
+    headers: dict[str, int]  # the line of each section's (first) header
+
+
+@dataclass(frozen=True)
+class _FisVariable:
+    """An ``[InputN]``/``[OutputN]`` section as read: terms in MF order, None for one with a problem."""
+
+    name: str
+    low: float
+    high: float
+    terms: list[tuple[str, MembershipFunction | None]]
+    broken: bool
+    """Something of it has a problem (reported): the system is not built, and the rules
+    that use it are checked for problems of their own only."""
+
+
+class _Count(NamedTuple):
+    """A usable ``NumInputs``/``NumOutputs`` line: its number, its text and the count."""
+
+    line: int
+    text: str
+    value: int
+
+
+class _RuleLine(NamedTuple):
+    """A rule line's parts: a term index (or the problem with it) per variable, weight and connection."""
+
+    ins: list[int | str]
+    outs: list[int | str]
+    weight: str
+    connection: str
+
+
+def _scan_fis(text: str, problems: _Problems) -> _FisText:
+    """The lines of ``text`` by section; a line that is neither a header, a key nor a rule is a problem."""
+    scanned = _FisText({}, {}, [], {})
+    current = ""
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("%"):
+            continue
+        if line.startswith("[") and line.endswith("]"):
+            current = line[1:-1]
+            scanned.sections.setdefault(current, {})
+            scanned.headers.setdefault(current, number)
+            continue
+        if current == "Rules":
+            scanned.rule_lines.append((number, line))
+        elif line.startswith("MF") and "=" in line:
+            scanned.mfs.setdefault(current, []).append((number, line))
+        elif "=" in line:
+            key, _, value = line.partition("=")
+            scanned.sections.setdefault(current, {})[key.strip()] = (number, value.strip())
+        else:
+            hint = " (a rule line, outside [Rules])" if _RULE_LINE.match(line) else ""
+            problems.append((f"line {number}", f"expected 'Key=value', but found {line!r}{hint}"))
+    return scanned
+
+
+def _count_agrees(entry: _Entry | None, found: int) -> bool:
+    """Whether a count such as ``NumMFs=3`` (absent: nothing to check) says ``found``."""
+    if entry is None:
+        return True
+    try:
+        return int(_unquote(entry[1])) == found
+    except ValueError:
+        return False
+
+
+def _fis_term(number: int, text: str, position: int, problems: _Problems) -> tuple[str, MembershipFunction | None]:
+    """The term of the ``position``-th MF line (line ``number``): its name, and its function or None."""
+    match = _MF_LINE.match(text)
+    if not match:
+        problems.append((f"line {number}", f"expected MFk='name':'type',[params], but found {text!r}"))
+        return "", None
+    index, term_name, mf_type, params_text = match.groups()
+    if int(index) != position:  # a rule's index k means the k-th MF: MFk must be the k-th line
+        problems.append(
+            (f"line {number}", f"MF{index} is MF line {position} of its section; expected MF{position} here")
+        )
+    if mf_type not in _READERS:
+        problems.append(
+            (f"line {number}", f"unknown membership type '{mf_type}'; expected one of: {', '.join(_READERS)}")
+        )
+        return term_name, None
+    try:
+        params = [float(v) for v in params_text.replace(",", " ").split()]
+    except ValueError:
+        problems.append((f"line {number}", f"expected numbers in [{params_text}]"))
+        return term_name, None
+    expected, build = _READERS[mf_type]
+    if len(params) != expected:
+        problems.append(
+            (f"line {number}", f"{mf_type} expects {expected} parameters, but found {len(params)}: {params}")
+        )
+        return term_name, None
+    try:
+        return term_name, build(params)
+    except FuzzySlideError as exc:
+        problems.append((f"line {number}", f"{term_name}: {exc}"))
+        return term_name, None
+
+
+def _rule_index(text: str, rule: int, role: str, k: int, variables: _Variables) -> int | str:
+    """The term index ``text`` of a rule line, or the problem with it (a message)."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    variable = variables[k] if k < len(variables) else None
+    named = f"{role} {k + 1}" + (f" ('{variable.name}')" if variable is not None else "")
+    try:
+        value = float(text)
+    except ValueError:  # "1.2.3", "-", "." (the line's pattern allows digits, points and minus signs only)
+        return f"rule {rule}: {named} index {text!r} is not a number"
+    if value.is_integer():  # "2.0", "-1.": the integer written with a decimal point
+        return int(value)
+    if not math.isfinite(value):
+        return f"rule {rule}: {named} index {text} is not a term index"
+    return (
+        f"rule {rule}: {named} index {text} is not an integer "
+        "(hedges encoded in the decimals, as fuzzylite and Octave write them, are not supported yet)"
+    )
+
+
+class _FisReader:
+    """Interprets a scanned ``.fis`` text section by section, collecting every problem with its line."""
+
+    def __init__(self, scanned: _FisText, problems: _Problems) -> None:
+        self.scanned, self.sections, self.problems = scanned, scanned.sections, problems
+        self.counts_known = True  # False: a count is unusable, so rule lines cannot be checked against it
+        self.variable_where: dict[str, str] = {}
+        self.rule_where: list[str] = []
+
+    def say(self, line: int, message: str) -> None:
+        self.problems.append((f"line {line}", message))
+
+    def field(self, section: str, key: str, default: str | None = None) -> _Entry:
+        """The line and value of ``key=``; if it is missing, line 0 and the default (none: a problem
+        at the section's header, and an empty value, which the caller must not report again)."""
+        entry = self.sections.get(section, {}).get(key)
+        if entry is None:
+            if default is None:
+                self.problems.append((self.header(section), f"[{section}]: missing '{key}'"))
+                return 0, ""
+            return 0, default
+        return entry[0], _unquote(entry[1])
+
+    def header(self, section: str) -> str:
+        headers = self.scanned.headers
+        return f"line {headers[section]}" if section in headers else f"[{section}]"
+
+    def options(self) -> dict[str, str]:
+        """The system's methods as :class:`MamdaniSystem` options (its Type checked on the way)."""
+        at, kind = self.field("System", "Type", "mamdani")
+        if kind.lower() != "mamdani":
+            self.say(at, f"only Mamdani systems are supported, but Type is '{kind}'")
+        options: dict[str, str] = {}
+        for key, table, target in (
+            ("AndMethod", _AND, "conjunction"),
+            ("OrMethod", _OR, "disjunction"),
+            ("ImpMethod", _IMP, "implication"),
+            ("AggMethod", _AGG, "aggregation"),
+            ("DefuzzMethod", _DEFUZZ, "defuzzifier"),
+        ):
+            at, value = self.field("System", key, next(iter(table)))
+            if value not in table:
+                self.say(at, f"{key}: expected one of {', '.join(table)}, but found '{value}'")
+            else:
+                options[target] = table[value]
+        return options
+
+    def count(self, prefix: str, count_key: str) -> _Count | None:
+        """The ``count_key`` line checked against the ``[prefixK]`` sections; None if it is unusable."""
+        present = sorted(int(name[len(prefix) :]) for name in self.sections if re.fullmatch(rf"{prefix}\d+", name))
+        entry = self.sections["System"].get(count_key)
+        if entry is None:
+            self.problems.append(
+                ("[System]", f"missing '{count_key}' (the file has {len(present)} [{prefix}N] sections)")
+            )
+            self.counts_known = False
+            return None
+        line, count_text = entry[0], _unquote(entry[1])
+        try:
+            claimed = float(count_text)
+        except ValueError:
+            claimed = math.nan
+        if not (claimed.is_integer() and 0 <= claimed <= MAX_FIS_VARIABLES):
+            limit = f"an integer from 0 to {MAX_FIS_VARIABLES} (MAX_FIS_VARIABLES)"
+            self.say(line, f"{count_key}: expected {limit}, but found '{count_text}'")
+            self.counts_known = False
+            return None
+        count = int(claimed)
+        if count == 0:
+            kind = "input" if prefix == "Input" else "output"
+            self.say(line, f"{count_key}=0, but a system needs at least one {kind} variable")
+        beyond = [f"[{prefix}{k}]" for k in present if not 1 <= k <= count]
+        if beyond:
+            shown = ", ".join(beyond[:3]) + (", ..." if len(beyond) > 3 else "")
+            has = f"the file has {len(present)} [{prefix}N] sections ({shown} beyond it)"
+            self.say(line, f"{count_key}={count_text}, but {has}")
+            self.counts_known = False  # the rule lines cannot be checked against a count in doubt
+        return _Count(line, count_text, count)
+
+    def variables(self, prefix: str, count_key: str) -> _Variables:
+        """The ``[prefixK]`` variables, one per ``count_key``; None for a missing one (reported)."""
+        claimed = self.count(prefix, count_key)
+        if claimed is None:
+            return []
+        line, count_text, count = claimed
+        missing = [f"[{prefix}{k}]" for k in range(1, count + 1) if f"{prefix}{k}" not in self.sections]
+        if missing:  # one message, however many: NumInputs=1000 is one slip
+            shown = ", ".join(missing[:3]) + (f" and {len(missing) - 3} more" if len(missing) > 3 else "")
+            what = "section" if len(missing) == 1 else "sections"
+            self.say(line, f"{count_key}={count_text}, but there is no {shown} {what}")
+            self.counts_known = False
+        sections = [f"{prefix}{k}" for k in range(1, count + 1)]
+        return [self.variable(section) if section in self.sections else None for section in sections]
+
+    def variable(self, section: str) -> _FisVariable:
+        """The variable of an ``[InputK]``/``[OutputK]`` section."""
+        self.variable_where.setdefault(self.field(section, "Name", "")[1], f"[{section}]")
+        name_line, name = self.field(section, "Name")
+        bad_name = not name.isidentifier()
+        if name_line and bad_name:  # (a missing Name is reported by field)
+            self.say(name_line, f"Name: expected an identifier, but found '{name}'")
+        low, high, bad_range = self.range(section)
+        terms = self.terms(section)
+        broken = bad_name or bad_range or not terms or any(mf is None for _, mf in terms)
+        return _FisVariable(name, low, high, terms, broken)
+
+    def range(self, section: str) -> tuple[float, float, bool]:
+        """The section's ``Range=[low high]``, and whether it has a problem (reported)."""
+        range_line, bounds = self.field(section, "Range")
+        low = high = math.nan
+        try:
+            low, high = (float(v) for v in bounds.strip("[]").split())
+        except ValueError:
+            if range_line:  # (a missing Range is reported by field)
+                self.say(range_line, f"Range: expected [low high], but found '{bounds}'")
+            return low, high, True
+        if not (math.isfinite(low) and math.isfinite(high) and low < high):
+            self.say(range_line, f"Range: expected finite low < high, but found '{bounds}'")
+            return low, high, True
+        if universe_problem(low, high) is not None:
+            self.say(range_line, f"Range: {universe_problem(low, high)}")
+            return low, high, True
+        return low, high, False
+
+    def terms(self, section: str) -> list[tuple[str, MembershipFunction | None]]:
+        """The section's MF lines as terms (function None: a problem, reported); no MF line is reported too."""
+        lines = self.scanned.mfs.get(section, [])
+        if not _count_agrees(self.sections[section].get("NumMFs"), len(lines)):
+            at, text = self.sections[section]["NumMFs"]
+            self.say(at, f"NumMFs={text}, but [{section}] has {len(lines)} MF lines")
+        if not lines:
+            self.problems.append(
+                (self.header(section), f"[{section}] has no MF lines; a variable needs at least one term")
+            )
+        terms: list[tuple[str, MembershipFunction | None]] = []
+        seen_terms: dict[str, int] = {}
+        for position, (number, text_line) in enumerate(lines, start=1):
+            term = _fis_term(number, text_line, position, self.problems)
+            if term[0] in seen_terms:
+                self.say(number, f"duplicate term '{term[0]}' (also line {seen_terms[term[0]]})")
+                term = (term[0], None)
+            elif term[0]:
+                seen_terms[term[0]] = number
+            terms.append(term)
+        return terms
+
+    def check_rule_count(self) -> None:
+        """``NumRules`` against the rule lines, and at least one rule."""
+        system, rule_lines = self.sections["System"], self.scanned.rule_lines
+        if not _count_agrees(system.get("NumRules"), len(rule_lines)):
+            at, text = system["NumRules"]
+            self.say(at, f"NumRules={text}, but [Rules] has {len(rule_lines)} rule lines")
+        elif not rule_lines:
+            where, found = (
+                (self.header("Rules"), "[Rules] has no rule lines")
+                if "Rules" in self.sections
+                else ("", "the file has no [Rules]")
+            )
+            self.problems.append((where, f"a system needs at least one rule, but {found}"))
+
+    def rules(self, inputs: _Variables, outputs: _Variables) -> list[Rule]:
+        """The rules of ``[Rules]`` (if the counts are known); a problem many lines share is said once."""
+        before_rules = len(self.problems)
+        # A broken variable is reported once, not in every rule that uses it: no rule is built then.
+        usable = None not in (*inputs, *outputs) and not any(v.broken for v in (*inputs, *outputs) if v)
+        rules: list[Rule] = []
+        for ordinal, (number, line) in enumerate(self.scanned.rule_lines if self.counts_known else (), start=1):
+            parts = self.rule_line(ordinal, number, line, inputs, outputs)
+            rule = None if parts is None else self.rule(number, parts, inputs, outputs, usable)
+            if rule is not None:
+                rules.append(rule)
+                self.rule_where.append(f"line {number}")
+        # One cause (an MF line lost, a count wrong) failing many rule lines the same way: said once.
+        self.problems[before_rules:] = merge_repeated(
+            [(where, "", text) for where, text in self.problems[before_rules:]]
+        )
+        return rules
+
+    def rule_line(
+        self, ordinal: int, number: int, line: str, inputs: _Variables, outputs: _Variables
+    ) -> _RuleLine | None:
+        """The parts of a rule line; None if it is not one or has the wrong number of indices (reported)."""
+        match = _RULE_LINE.match(line)
+        if not match:
+            self.say(number, f"expected 'i1 i2 ..., o1 ... (weight) : connection', but found {line!r}")
+            return None
+        left, right, weight_text, connection = match.groups()
+        ins = [_rule_index(v, ordinal, "input", k, inputs) for k, v in enumerate(left.split())]
+        outs = [_rule_index(v, ordinal, "output", k, outputs) for k, v in enumerate(right.split())]
+        n_in, n_out = len(inputs), len(outputs)
+        if len(ins) != n_in or len(outs) != n_out:
+            self.say(number, f"expected {n_in} input and {n_out} output indices, but found {len(ins)} and {len(outs)}")
+            return None
+        return _RuleLine(ins, outs, weight_text, connection)
+
+    def rule(self, number: int, parts: _RuleLine, inputs: _Variables, outputs: _Variables, usable: bool) -> Rule | None:
+        """The rule of a rule line, or None if it has a problem (reported) or is not ``usable``."""
+        ins, outs, weight_text, connection = parts
+        bad = False
+        for index in (*ins, *outs):
+            if isinstance(index, str):
+                self.say(number, index)
+                bad = True
+        propositions: list[Expression] = []
+        consequents = []
+        for k, index in enumerate(ins):
+            variable = inputs[k]
+            if isinstance(index, str) or variable is None or not index or not variable.terms:  # (reported)
+                continue
+            if abs(index) > len(variable.terms):
+                has = f"(it has {len(variable.terms)} terms)"
+                self.say(number, f"input {k + 1} ('{variable.name}') index {index} is out of range {has}")
+                bad = True
+            else:
+                label = variable.terms[abs(index) - 1][0]
+                propositions.append(Proposition(variable.name, label, ("not",) if index < 0 else ()))
+        for k, index in enumerate(outs):
+            variable = outputs[k]
+            if isinstance(index, str) or variable is None or not index or not variable.terms:  # (reported)
+                continue
+            if abs(index) > len(variable.terms) or index < 0:
+                expected = f"(expected 0..{len(variable.terms)}; negated outputs are not supported)"
+                self.say(number, f"output {k + 1} ('{variable.name}') index {index} is out of range {expected}")
+                bad = True
+            else:
+                consequents.append(Proposition(variable.name, variable.terms[index - 1][0]))
+        if connection not in ("1", "2"):
+            self.say(number, f"connection must be 1 (and) or 2 (or), but found {connection}")
+            bad = True
+        if bad or not usable:
+            return None
+        if not propositions or not consequents:
+            self.say(number, "a rule needs at least one input and one output index")
+            return None
+        operator: Literal["and", "or"] = "and" if connection == "1" else "or"
+        antecedent = propositions[0] if len(propositions) == 1 else Connective(operator, tuple(propositions))
+        try:
+            return Rule(antecedent, tuple(consequents), float(weight_text))
+        except (FuzzySlideError, ValueError) as exc:
+            self.say(number, str(exc))
+            return None
+
+
+def _line_order(problem: tuple[str, str]) -> int:
+    """Problems in the order of the file: by line ("line 12"), those of no line first."""
+    where = problem[0]
+    return int(where[5:]) if where.startswith("line ") and where[5:].isdigit() else 0
+
+
+def _built(variable: _FisVariable) -> list[tuple[str, MembershipFunction]]:
+    """The terms of a variable without problems."""
+    return [(name, mf) for name, mf in variable.terms if mf is not None]
