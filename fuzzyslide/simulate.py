@@ -222,17 +222,7 @@ def simulate(
     simulate: expected every controller's sample_time equal to sample_time=0.1 s, but controller 1 \
 (FuzzySlidingModeController) has sample_time=0.01 s
     """
-    if propagate is None and plant is None:
-        raise ValueError("simulate needs a plant callback or a propagate function")
-    if propagate is not None and input_disturbance is not None:
-        raise ValueError("with propagate, the propagator applies any input disturbance itself")
-    solver = _scipy_solver(method, rtol, atol) if method != "rk4" else None
-    if solver is not None and propagate is not None:
-        raise ValueError(f"method={method!r} integrates the plant callback; it cannot be combined with propagate")
-    if not (duration > 0 and sample_time > 0 and substeps >= 1):
-        raise ValueError(
-            f"expected duration > 0, sample_time > 0, substeps >= 1, but got {duration}, {sample_time}, {substeps}"
-        )
+    solver = _checked_solver(plant, propagate, input_disturbance, method, rtol, atol, duration, sample_time, substeps)
     _check_sample_times(controller, controllers, sample_time)
     steps = round(duration / sample_time)
     h = sample_time / substeps
@@ -283,6 +273,32 @@ def simulate(
             progress(k + 1, steps)
     assert us is not None
     return SimulationResult(np.asarray(np.arange(steps + 1) * sample_time, dtype=np.float64), xs, us, logged)
+
+
+def _checked_solver(
+    plant: Plant | None,
+    propagate: Propagator | None,
+    input_disturbance: Callable[[float], ArrayLike] | None,
+    method: str,
+    rtol: float,
+    atol: float,
+    duration: float,
+    sample_time: float,
+    substeps: int,
+) -> _Solver | None:
+    """:func:`simulate`'s arguments checked, in this order; the scipy solver of ``method`` (None: RK4)."""
+    if propagate is None and plant is None:
+        raise ValueError("simulate needs a plant callback or a propagate function")
+    if propagate is not None and input_disturbance is not None:
+        raise ValueError("with propagate, the propagator applies any input disturbance itself")
+    solver = _scipy_solver(method, rtol, atol) if method != "rk4" else None
+    if solver is not None and propagate is not None:
+        raise ValueError(f"method={method!r} integrates the plant callback; it cannot be combined with propagate")
+    if not (duration > 0 and sample_time > 0 and substeps >= 1):
+        raise ValueError(
+            f"expected duration > 0, sample_time > 0, substeps >= 1, but got {duration}, {sample_time}, {substeps}"
+        )
+    return solver
 
 
 def _check_sample_times(law: Controller, controllers: Sequence[Any], sample_time: float) -> None:

@@ -191,6 +191,49 @@ def test_a_map_as_a_static_system_is_the_map(name: str) -> None:
         map_to_nlsys(fuzzy_map, inputs=["a"])
 
 
+class _Product:
+    """``y = a b`` on [-2, 2]², and its two halves: a FuzzyMap of one's own (two outputs), neither a
+    rule base nor a table."""
+
+    input_names = ("a", "b")
+    output_names = ("y", "half")
+    input_ranges = ((-2.0, 2.0), (-2.0, 2.0))
+
+    def evaluate(self, inputs: Any) -> dict[str, Any]:
+        a, b = np.broadcast_arrays(np.asarray(inputs["a"], float), np.asarray(inputs["b"], float))
+        return {"y": a * b, "half": 0.5 * a * b}
+
+    def point_function(self, output: str | None = None) -> Any:
+        factor = 0.5 if output == "half" else 1.0
+        return lambda a, b: factor * a * b
+
+
+def test_a_map_of_ones_own_as_a_static_system_and_in_a_controller() -> None:
+    product = _Product()
+    system = map_to_nlsys(product, name="P")
+    assert system.input_labels == ["a", "b"] and system.output_labels == ["y", "half"]
+    assert system.output(0.0, [], [1.5, -0.5]).tolist() == [-0.75, -0.375]
+    with pytest.raises(ParameterError, match=re.escape("map_to_nlsys: expected a FuzzyMap (a MamdaniSystem")):
+        map_to_nlsys({"a": 1.0})  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match=re.escape("one output (ū), but it has 2: y, half")):
+        FuzzySlidingModeController(product, kp=1.0, ki=0.0, gs=1.0, gds=0.0, gu=1.0)
+
+    class Plane(_Product):  # one output: u = s̄ + ds̄ / 2
+        output_names = ("u",)
+
+        def point_function(self, output: str | None = None) -> Any:
+            return lambda s, ds: s + 0.5 * ds
+
+        def evaluate(self, inputs: Any) -> dict[str, Any]:
+            s, ds = np.broadcast_arrays(np.asarray(inputs["a"], float), np.asarray(inputs["b"], float))
+            return {"u": s + 0.5 * ds}
+
+    controller = FuzzySlidingModeController(Plane(), kp=2.0, ki=10.0, gs=0.1, gds=0.01, gu=5.0, sample_time=0.01)
+    fsmc = to_nlsys(controller)
+    response = control.input_output_response(fsmc, np.arange(4) * 0.01, np.ones(4))
+    assert response.outputs.tolist() == pytest.approx([controller.step(1.0) for _ in range(4)], abs=1e-15)
+
+
 def test_plants_from_python_control_systems() -> None:
     a, b, c = np.array([[0.0, 1.0], [-4.0, -0.4]]), np.array([[0.0], [1.0]]), np.array([[1.0, 0.0]])
     linear = plant_from_iosys(control.ss(a, b, c, 0.0, states=["x", "v"], inputs="F", outputs="x"))
@@ -392,6 +435,7 @@ MAPS = [
 
 @pytest.mark.parametrize(("map_name", "mode"), MAPS)
 @pytest.mark.parametrize("options", DERIVATIVES)
+@pytest.mark.slow
 def test_the_equivalent_pid_is_the_laws_finite_differences(
     map_name: str, mode: str, options: dict[str, Any]
 ) -> None:

@@ -83,6 +83,7 @@ def test_inference_and_lookup_agree_at_the_nodes() -> None:
 
 
 @given(st.integers(2, 6), st.integers(0, 2**31 - 1), st.sampled_from(["inference", "lookup"]))
+@pytest.mark.slow
 def test_batch_equals_scalar_controllers(n: int, seed: int, mode: str) -> None:
     system = paper_system()
     options = {"kp": 50.0, "ki": 5.0, "gs": 0.01, "gds": 0.002, "gu": 10.0, "saturation": 8.0, "mode": mode}
@@ -444,7 +445,8 @@ def test_the_map_must_be_what_the_controller_needs() -> None:
     two_outputs = MamdaniSystem([x, y], [u, v], ["if x is N then u is N", "if x is P then v is P"])
     with pytest.raises(ParameterError, match=re.escape("one output (ū), but it has 2: u, v")):
         FuzzySlidingModeController(two_outputs, **SMALL)
-    message = "a MamdaniSystem or a LookupTable, but got fuzzy_map of type dict"
+    message = "expected fuzzy_map a FuzzyMap (input_names, output_names, input_ranges, evaluate, point_function"
+    message += ": a MamdaniSystem, a LookupTable or a map of one's own), but got fuzzy_map of type dict"
     with pytest.raises(ParameterError, match=re.escape(message)):
         FuzzySlidingModeController({}, **SMALL)  # type: ignore[arg-type]
     corners = np.array([-1.0, 1.0])
@@ -516,3 +518,129 @@ def test_controller_file_takes_the_policy(tmp_path) -> None:  # type: ignore[no-
     with pytest.raises(RuleBaseError) as info:
         FuzzySlidingModeController.from_file(path)
     assert "gu=-20.0" in str(info.value) and "on_nonfinite='skip'" in str(info.value)
+
+
+class SaturatingSum:
+    """``u = clip(s + ds, -1, 1)`` on [-1, 1]²: a FuzzyMap of one's own, neither a rule base nor a table.
+
+    Satisfies :class:`fuzzyslide.maps.FuzzyMap` with plain attributes and two methods, nothing more.
+    """
+
+    input_names = ("s", "ds")
+    output_names = ("u",)
+    input_ranges = ((-1.0, 1.0), (-1.0, 1.0))
+    name = "saturating-sum"
+
+    def evaluate(self, inputs: Any) -> dict[str, Any]:
+        if isinstance(inputs, dict):
+            s, ds = np.broadcast_arrays(np.asarray(inputs["s"], float), np.asarray(inputs["ds"], float))
+        else:
+            points = np.asarray(inputs, dtype=float)
+            s, ds = points[..., 0], points[..., 1]
+        return {"u": np.clip(s + ds, -1.0, 1.0)}
+
+    def point_function(self, output: str | None = None) -> Any:
+        assert output in (None, "u")
+
+        def u(s: float, ds: float) -> float:
+            return min(max(s + ds, -1.0), 1.0)
+
+        return u
+
+
+def _saturating_sum_law(
+    errors: list[float], kp: float, ki: float, gs: float, gds: float, gu: float, limit: float
+) -> list[float]:
+    """The control law of the module's docstring, by hand, for the map ū = clip(s̄ + ds̄, -1, 1)."""
+    integral, previous, outputs = 0.0, None, []
+    for e in errors:
+        integral += TS * e  # I <- I + Ts e
+        s = kp * e + ki * integral  # s = kp e + ki I
+        ds = 0.0 if previous is None else (s - previous) / TS  # Remark 2: 0 at the first sample
+        previous = s
+        s_bar, ds_bar = min(max(gs * s, -1.0), 1.0), min(max(gds * ds, -1.0), 1.0)
+        u_bar = min(max(s_bar + ds_bar, -1.0), 1.0)
+        outputs.append(min(max(gu * u_bar, -limit), limit))
+    return outputs
+
+
+def test_a_map_of_ones_own_drives_the_controller_against_the_closed_form() -> None:
+    from fuzzyslide.maps import FuzzyMap
+
+    custom = SaturatingSum()
+    assert isinstance(custom, FuzzyMap)
+    gains = {"kp": 2.0, "ki": 10.0, "gs": 0.3, "gds": 2e-3, "gu": 5.0}
+    errors = [0.8 * math.sin(0.05 * k) + (1.5 if 40 <= k < 60 else 0.0) for k in range(200)]  # saturates
+    expected = _saturating_sum_law(errors, **gains, limit=4.0)
+    controller = FuzzySlidingModeController(custom, saturation=4.0, **gains)
+    assert controller.mode == "inference" and controller.system is None and controller.map is custom
+    assert [controller.step(e, dt=TS) for e in errors] == pytest.approx(expected, rel=ROUNDING, abs=ROUNDING)
+    assert max(expected) == 4.0 and min(expected) < 0.0  # both the map's and the controller's clips were met
+    # N instances through evaluate: the same law, instance by instance.
+    batch = FuzzySlidingModeController(custom, saturation=4.0, size=2, **gains)
+    outputs = [batch.step([e, -e], dt=TS) for e in errors]
+    assert [u[0] for u in outputs] == pytest.approx(expected, rel=ROUNDING, abs=ROUNDING)
+    assert [u[1] for u in outputs] == pytest.approx([-u for u in expected], rel=ROUNDING, abs=ROUNDING)
+    # The small-signal PID from the map's slopes (both 1 at the origin, by differences), and its words.
+    pid = controller.equivalent_pid()
+    assert (pid.f_s, pid.f_ds) == pytest.approx((1.0, 1.0), rel=1e-9)
+    assert pid.kp_eq == pytest.approx(5.0 * (0.3 * 2.0 + 2e-3 * 10.0), rel=1e-9)
+    assert pid.ki_eq == pytest.approx(5.0 * 0.3 * 10.0, rel=1e-9)
+    assert pid.kd_eq == pytest.approx(5.0 * 2e-3 * 2.0, rel=1e-9)
+    assert pid.nonlinearity == pytest.approx(0.0, abs=1e-9) and pid.map_range == (-1.0, 1.0)
+    assert controller.describe().startswith(
+        "FuzzySlidingModeController: map 'saturating-sum' (SaturatingSum, live inference), variable steps"
+    )
+    # Two channels of it, mixed.
+    channels = [FuzzySlidingModeController(custom, **gains) for _ in range(2)]
+    twin = FuzzySlidingModeController(custom, **gains)
+    mixed = DecentralizedFSMC(channels, decoupled([[0.5, 0.5], [0.5, -0.5]]))
+    for e in errors[:20]:
+        u1 = twin.step(e, dt=TS)
+        assert mixed.step([e, 0.0], dt=TS).tolist() == pytest.approx([0.5 * u1, 0.5 * u1], rel=ROUNDING)
+
+
+def _bilinear_saturating_sum(s: float, ds: float, nodes: int) -> float:
+    """clip(s + ds, -1, 1) interpolated bilinearly between the nodes of a uniform grid on [-1, 1]², by hand."""
+    step = 2.0 / (nodes - 1)
+    i, j = min(int((s + 1.0) / step), nodes - 2), min(int((ds + 1.0) / step), nodes - 2)
+    x0, y0 = -1.0 + i * step, -1.0 + j * step
+    t, u = (s - x0) / step, (ds - y0) / step
+    corner = [[min(max(x0 + a * step + y0 + b * step, -1.0), 1.0) for b in (0, 1)] for a in (0, 1)]
+    low = corner[0][0] + (corner[0][1] - corner[0][0]) * u
+    high = corner[1][0] + (corner[1][1] - corner[1][0]) * u
+    return low + (high - low) * t
+
+
+def test_a_map_of_ones_own_in_lookup_mode_is_compiled_over_its_input_ranges() -> None:
+    custom = SaturatingSum()
+    gains = {"kp": 2.0, "ki": 10.0, "gs": 0.3, "gds": 2e-3, "gu": 5.0}
+    controller = FuzzySlidingModeController(custom, mode="lookup", lookup_grid=11, **gains)
+    assert isinstance(controller.map, LookupTable) and controller.map.input_ranges == custom.input_ranges
+    errors = [0.8 * math.sin(0.05 * k) + (1.5 if 40 <= k < 60 else 0.0) for k in range(200)]
+    integral, previous, expected = 0.0, None, []
+    for e in errors:  # the law by hand, with the map read from the compiled grid (the kinks are between nodes)
+        integral += TS * e
+        s = gains["kp"] * e + gains["ki"] * integral
+        ds = 0.0 if previous is None else (s - previous) / TS
+        previous = s
+        s_bar, ds_bar = min(max(0.3 * s, -1.0), 1.0), min(max(2e-3 * ds, -1.0), 1.0)
+        expected.append(5.0 * _bilinear_saturating_sum(s_bar, ds_bar, 11))
+    assert [controller.step(e, dt=TS) for e in errors] == pytest.approx(expected, rel=ROUNDING, abs=ROUNDING)
+    # It is the grid, not the map: inside a cell that the kink s + ds = 1 crosses, the corners' mean.
+    assert controller.map.point_function()(0.9, 0.1) == pytest.approx(0.95, rel=ROUNDING) != custom.evaluate(
+        {"s": 0.9, "ds": 0.1}
+    )["u"]
+
+
+def test_a_map_of_ones_own_is_checked_like_the_others() -> None:
+    custom = SaturatingSum()
+    with pytest.raises(ParameterError, match=re.escape("with mode='inference' and a SaturatingSum")):
+        FuzzySlidingModeController(custom, lookup_grid=5, **SMALL)
+    unbounded = SaturatingSum()
+    unbounded.input_ranges = ((-math.inf, math.inf), (-1.0, 1.0))  # type: ignore[misc]
+    message = "expected fuzzy_map's input_ranges two (low, high) pairs, finite with low < high, but got ((-inf, inf)"
+    with pytest.raises(ParameterError, match=re.escape(message)):
+        FuzzySlidingModeController(unbounded, **SMALL)
+    with pytest.raises(ParameterError, match=re.escape("expected fuzzy_map a FuzzyMap (input_names")):
+        FuzzySlidingModeController(object(), **SMALL)  # type: ignore[arg-type]
