@@ -20,6 +20,7 @@ def test_demo_prints_the_node_table(capsys: pytest.CaptureFixture[str]) -> None:
     assert "odd symmetry" in out
 
 
+@pytest.mark.slow
 def test_demo_writes_a_png(tmp_path: Path) -> None:
     target = tmp_path / "surface.png"
     assert main(["demo", "-o", str(target)]) == 0
@@ -53,3 +54,39 @@ def test_module_entry_point() -> None:
     )
     assert result.returncode == 0
     assert result.stdout.strip() == f"fuzzyslide {__version__}"
+
+
+def test_the_commands_come_from_the_registry_in_the_order_of_help() -> None:
+    from fuzzyslide.cli import build_parser
+    from fuzzyslide.cli.registry import COMMANDS
+
+    parser = build_parser()
+    choices = parser._subparsers._group_actions[0].choices  # type: ignore[union-attr]
+    expected = ["demo", "rulebase", "show", "check", "eval", "convert", "generate", "fit", "plot", "compile", "compare"]
+    assert list(choices) == list(COMMANDS) == [*expected, "ddmr"]
+    assert choices["show"].description == "Print variables, terms, operators and the rule matrix."
+
+
+def test_a_command_name_is_registered_once() -> None:
+    from fuzzyslide.cli.registry import COMMANDS, register_command
+
+    before = dict(COMMANDS)
+    with pytest.raises(ValueError, match="command 'show' is registered already"):
+        register_command("show", lambda parser: None, lambda args: 0, help="again")
+    assert before == COMMANDS
+
+
+def test_a_registered_command_runs_through_main(capsys: pytest.CaptureFixture[str]) -> None:
+    """An application's command gets the library's dispatch: its errors become one message and exit 2."""
+    from fuzzyslide.cli.registry import COMMANDS, register_command
+    from fuzzyslide.errors import ParameterError
+
+    def run(args: object) -> int:
+        raise ParameterError("no greeting given")
+
+    register_command("hello", lambda parser: parser.add_argument("--name"), run, help="say hello")
+    try:
+        assert main(["hello", "--name", "x"]) == 2
+        assert capsys.readouterr().err == "fuzzyslide hello: error: no greeting given\n"
+    finally:
+        del COMMANDS["hello"]

@@ -74,6 +74,7 @@ def test_show_prints_the_matrix_as_the_paper(capsys: pytest.CaptureFixture[str])
     assert "triangle(-1.2, -1, -0.8)" in out
 
 
+@pytest.mark.slow
 def test_edit_a_cell_check_show_eval_convert_and_back(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The new user's path of the issue: edit a cell, check, show, plot, eval, convert to .fis and back."""
     text = TABLE1.read_text().replace('["ZE", "NI", "NS", "NM", "NM", "NB"', '["ZE", "ZE", "NS", "NM", "NM", "NB"', 1)
@@ -120,6 +121,7 @@ def test_eval_csv(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("kind", ["terms", "surface", "table"])
+@pytest.mark.slow
 def test_plot_kinds(tmp_path: Path, kind: str) -> None:
     target = tmp_path / f"{kind}.png"
     assert main(["plot", str(TABLE1), "--kind", kind, "--grid", "21", "-o", str(target)]) == 0

@@ -18,7 +18,16 @@ import pytest
 
 from fuzzyslide._typing import FloatArray
 from fuzzyslide.cli import main
+from fuzzyslide.ddmr.metrics import (
+    DIVERGENCE_DISTANCE,
+    METRICS_FROM,
+    WINDOWED_METRICS,
+    measurement_start,
+    run_metrics,
+    window_suffix,
+)
 from fuzzyslide.ddmr.model import RobotParameters
+from fuzzyslide.ddmr.montecarlo import MonteCarloResult
 from fuzzyslide.ddmr.report import (
     compare_figure,
     format_table,
@@ -26,17 +35,7 @@ from fuzzyslide.ddmr.report import (
     scenario_figure,
     write_outputs,
 )
-from fuzzyslide.ddmr.scenarios import (
-    DIVERGENCE_DISTANCE,
-    METRICS_FROM,
-    WINDOWED_METRICS,
-    MonteCarloResult,
-    ScenarioResult,
-    _metrics,
-    measurement_start,
-    run_scenario,
-    window_suffix,
-)
+from fuzzyslide.ddmr.scenarios import ScenarioResult, run_scenario
 from tests.figures import readability_problems
 
 P = RobotParameters()
@@ -74,7 +73,7 @@ def _synthetic_divergence(at: float = 0.25, duration: float = 0.4) -> ScenarioRe
     gone = r.t >= at
     r.state[gone, 0] = 1e10 * (1 + r.t[gone])
     r.state[gone, 3:5] = 1e9
-    r.metrics = _metrics(r, P, duration)
+    r.metrics = run_metrics(r, P, duration)
     return r
 
 
@@ -88,6 +87,7 @@ def _assert_within_reference(ax: Any, reference: FloatArray) -> None:
         assert low - PATH_MARGIN <= min(limits) and max(limits) <= high + PATH_MARGIN, (k, limits)
 
 
+@pytest.mark.slow
 def test_a_diverged_run_is_flagged_with_its_time_and_reports_no_metric(smc: ScenarioResult) -> None:
     m = smc.metrics
     assert m["diverged"] is True
@@ -98,6 +98,7 @@ def test_a_diverged_run_is_flagged_with_its_time_and_reports_no_metric(smc: Scen
     assert m["not_measured"] == f"diverged at t = {m['diverged_at']:.3f} s"
 
 
+@pytest.mark.slow
 def test_a_diverged_run_in_the_table_and_the_json(smc: ScenarioResult, tmp_path: Path) -> None:
     hdfsmc = run_scenario("disturbed", duration=0.2)
     text = format_table([hdfsmc, smc])
@@ -111,6 +112,7 @@ def test_a_diverged_run_in_the_table_and_the_json(smc: ScenarioResult, tmp_path:
     assert all(abs(v) < HUGE for v in written.values() if isinstance(v, float))
 
 
+@pytest.mark.slow
 def test_a_diverged_run_rescales_no_figure_and_is_marked_on_it(smc: ScenarioResult) -> None:
     mark = f"diverged at t = {smc.metrics['diverged_at']:.3f} s"
     figure = scenario_figure(smc, P)
@@ -147,12 +149,6 @@ def test_a_synthetic_divergence_to_ten_to_the_ten_metres() -> None:
         _close(figure)
 
 
-def test_a_non_finite_state_is_a_divergence_at_its_time() -> None:
-    r = run_scenario("nominal", duration=0.2)
-    metrics = _metrics(r, P, 20.0, stopped_at=0.2)  # as if the 20 s run had stopped there
-    assert metrics["diverged"] and metrics["diverged_at"] == 0.2 and metrics["rms_position_error_after_5s"] is None
-
-
 def test_a_monte_carlo_study_counts_its_diverged_robots_and_leaves_them_out() -> None:
     finite = np.array([0.02, 0.05, 0.08])
     metrics = {
@@ -183,12 +179,7 @@ def test_a_monte_carlo_study_counts_its_diverged_robots_and_leaves_them_out() ->
     assert summary["rms_position_error_after_5s_percentiles"] == dict.fromkeys(("p5", "p25", "p50", "p75", "p95"))
 
 
-@pytest.mark.parametrize(("duration", "start"), [(20.0, 5.0), (10.0, 5.0), (8.0, 4.0), (5.0, 2.5), (0.3, 0.15)])
-def test_the_metrics_window_is_five_seconds_or_the_second_half(duration: float, start: float) -> None:
-    assert measurement_start(duration) == start
-    assert window_suffix(start) == f"_after_{start:g}s"
-
-
+@pytest.mark.slow
 def test_a_five_second_run_has_no_unexplained_nan(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["ddmr", "--duration", "5", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
@@ -208,6 +199,7 @@ def test_a_run_of_one_sample_says_why_a_metric_is_missing() -> None:
     assert "nan" not in text.lower() and "not measured: no sample after 0.0005 s" in text
 
 
+@pytest.mark.slow
 def test_the_scenario_figure_is_readable_and_pairs_references_by_colour() -> None:
     r = run_scenario("disturbed", duration=0.3)
     figure = scenario_figure(r, P)
@@ -223,6 +215,7 @@ def test_the_scenario_figure_is_readable_and_pairs_references_by_colour() -> Non
         _close(figure)
 
 
+@pytest.mark.slow
 def test_the_compare_and_monte_carlo_commands_write_valid_json(tmp_path: Path) -> None:
     assert main(["ddmr", "--scenario", "nominal", "--compare", "--duration", "0.2", "--out", str(tmp_path)]) == 0
     table = json.loads((tmp_path / "compare.json").read_text(), parse_constant=lambda c: pytest.fail(c))

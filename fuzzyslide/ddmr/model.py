@@ -17,7 +17,14 @@ import numpy as np
 from .._typing import FloatArray
 from .npc import REFERENCE_SPEED, REFERENCE_START
 
-__all__ = ["RobotParameters", "RobotPlant", "dynamics", "measurement_noise", "time_terms"]
+__all__ = [
+    "RobotParameters",
+    "RobotPlant",
+    "dynamics",
+    "measurement_noise",
+    "measurement_noise_components",
+    "time_terms",
+]
 
 
 @dataclass(frozen=True)
@@ -470,13 +477,43 @@ def measurement_noise(t: float, state: FloatArray) -> FloatArray:
     [0.072744, 0.0, -0.039574, 0.0, -0.028766]
     """
     x = np.asarray(state, dtype=np.float64)
-    return np.stack(_noise(t, x[..., 1], x[..., 2], x[..., 3], x[..., 4], np.sin, np.cos), axis=-1)
+    return np.stack(
+        measurement_noise_components(t, x[..., 1], x[..., 2], x[..., 3], x[..., 4], np.sin, np.cos), axis=-1
+    )
 
 
-def _noise(
+def measurement_noise_components(
     t: float, x2: Any, x3: Any, x4: Any, x5: Any, sin: Callable[[Any], Any], cos: Callable[[Any], Any]
 ) -> tuple[Any, Any, Any, Any, Any]:
-    """ΔX1, ΔX2 component by component (floats or arrays)."""
+    """ΔX1, ΔX2 of eq. (23) component by component: :func:`measurement_noise` without arrays.
+
+    The simulation's control law calls this at every sample with plain floats and
+    :mod:`math` for one robot (much faster than numpy on scalars), with arrays of shape (N,)
+    and numpy for N robots.
+
+    Parameters
+    ----------
+    t
+        The time (s).
+    x2, x3, x4, x5
+        The true state's y, θ, Ω_R and Ω_L (floats, or arrays of one shape); x does not enter.
+    sin, cos
+        :func:`math.sin` and :func:`math.cos` for floats, :func:`numpy.sin` and
+        :func:`numpy.cos` for arrays.
+
+    Returns
+    -------
+    tuple of five floats or arrays
+        The noise on ``(x, y, θ, Ω_R, Ω_L)``.
+
+    Examples
+    --------
+    The same numbers as :func:`measurement_noise`, at the origin at rest at ``t = 0.1``:
+
+    >>> import math
+    >>> [round(n, 6) for n in measurement_noise_components(0.1, 0.0, 0.0, 0.0, 0.0, math.sin, math.cos)]
+    [0.072744, 0.0, -0.039574, 0.0, -0.028766]
+    """
     return (
         0.08 * cos(5 * x3) * math.sin(20 * t),
         0.04 * cos(5 * x2) * sin(10 * x5),

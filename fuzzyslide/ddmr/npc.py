@@ -14,8 +14,10 @@ __all__ = [
     "REFERENCE_SPEED",
     "REFERENCE_START",
     "ROBOT_START",
+    "position_error_components",
     "position_errors",
     "reference_velocities",
+    "velocity_command_components",
     "velocity_commands",
 ]
 
@@ -73,14 +75,41 @@ def position_errors(reference: FloatArray, pose: FloatArray) -> FloatArray:
     [2.0, -1.0, -1.070796326795]
     """
     r, q = np.asarray(reference, dtype=np.float64), np.asarray(pose, dtype=np.float64)
-    errors = _errors(r[..., 0], r[..., 1], r[..., 2], q[..., 0], q[..., 1], q[..., 2], np.sin, np.cos)
+    errors = position_error_components(r[..., 0], r[..., 1], r[..., 2], q[..., 0], q[..., 1], q[..., 2], np.sin, np.cos)
     return np.stack(np.broadcast_arrays(*errors), axis=-1)
 
 
-def _errors(
+def position_error_components(
     x_r: Any, y_r: Any, theta_r: Any, x: Any, y: Any, theta: Any, sin: Callable[[Any], Any], cos: Callable[[Any], Any]
 ) -> tuple[Any, Any, Any]:
-    """Eq. (10) component by component (floats with ``math``, arrays with ``numpy``)."""
+    """Eq. (10) component by component: :func:`position_errors` on floats (with ``math``) or arrays (``numpy``).
+
+    The simulation's control law calls this at every sample with plain floats for one robot
+    (much faster than numpy on scalars), with arrays of shape (N,) for N robots.
+
+    Parameters
+    ----------
+    x_r, y_r, theta_r
+        The reference pose.
+    x, y, theta
+        The robot's (measured) pose.
+    sin, cos
+        :func:`math.sin` and :func:`math.cos` for floats, :func:`numpy.sin` and
+        :func:`numpy.cos` for arrays.
+
+    Returns
+    -------
+    e1, e2, e3
+        The position error in the robot's frame (ahead, to the left) and the heading error.
+
+    Examples
+    --------
+    As in :func:`position_errors`: the reference at (1, 2) of a robot at the origin heading along y:
+
+    >>> e1, e2, e3 = position_error_components(1.0, 2.0, 0.5, 0.0, 0.0, math.pi / 2, math.sin, math.cos)
+    >>> round(e1, 12), round(e2, 12), round(e3, 12)
+    (2.0, -1.0, -1.070796326795)
+    """
     dx, dy = x_r - x, y_r - y
     c, s = cos(theta), sin(theta)
     return c * dx + s * dy, -s * dx + c * dy, theta_r - theta
@@ -129,10 +158,10 @@ def velocity_commands(
     (2.8, 0.0)
     """
     e = np.asarray(errors, dtype=np.float64)
-    return _commands(e[..., 0], e[..., 1], e[..., 2], v_r, w_r, gains, law, np.sin, np.cos)
+    return velocity_command_components(e[..., 0], e[..., 1], e[..., 2], v_r, w_r, gains, law, np.sin, np.cos)
 
 
-def _commands(
+def velocity_command_components(
     e1: Any,
     e2: Any,
     e3: Any,
@@ -143,7 +172,42 @@ def _commands(
     sin: Callable[[Any], Any],
     cos: Callable[[Any], Any],
 ) -> tuple[Any, Any]:
-    """Eqs. (12)-(13) component by component (floats with ``math``, arrays with ``numpy``)."""
+    """Eqs. (12)-(13) component by component: :func:`velocity_commands` on floats (``math``) or arrays (``numpy``).
+
+    The simulation's control law calls this at every sample with plain floats for one robot,
+    with arrays of shape (N,) for N robots.
+
+    Parameters
+    ----------
+    e1, e2, e3
+        The errors of :func:`position_error_components`.
+    v_r, w_r
+        The reference's linear (m/s) and angular (rad/s) velocity.
+    gains
+        ``(γ1, γ2)``.
+    law
+        ``"printed"`` (eq. (13) as printed) or ``"kanayama"``.
+    sin, cos
+        :func:`math.sin` and :func:`math.cos` for floats, :func:`numpy.sin` and
+        :func:`numpy.cos` for arrays.
+
+    Returns
+    -------
+    v_c, ω_c
+        The commanded linear and angular velocity.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``law``.
+
+    Examples
+    --------
+    As in :func:`velocity_commands`: a reference 1 m straight ahead gives ``v_c = 0.8 + 2 (1)``:
+
+    >>> velocity_command_components(1.0, 0.0, 0.0, 0.8, 0.0, (2.0, 10.0), "printed", math.sin, math.cos)
+    (2.8, 0.0)
+    """
     g1, g2 = gains
     v_c = v_r * cos(e3) + g1 * e1
     if law == "printed":

@@ -14,15 +14,10 @@ import numpy as np
 from .._io import atomic_write_text
 from .._typing import FloatArray
 from ..plotting import save_figure
+from .metrics import DIVERGENCE_DISTANCE, METRICS_FROM, window_suffix
 from .model import RobotParameters
-from .scenarios import (
-    DIVERGENCE_DISTANCE,
-    METRICS_FROM,
-    TRACKING_THRESHOLD,
-    MonteCarloResult,
-    ScenarioResult,
-    window_suffix,
-)
+from .montecarlo import TRACKING_THRESHOLD, MonteCarloResult
+from .scenarios import ScenarioResult
 
 __all__ = ["compare_figure", "format_table", "monte_carlo_figure", "scenario_figure", "write_outputs"]
 
@@ -52,7 +47,7 @@ def format_table(results: list[ScenarioResult]) -> str:
 
     Two header lines per column: the quantity with its unit, and when it is measured (the
     error metrics "after 5 s", or after half the run for a run shorter than 10 s: see
-    :func:`~fuzzyslide.ddmr.scenarios.measurement_start`).  A diverged run shows
+    :func:`~fuzzyslide.ddmr.metrics.measurement_start`).  A diverged run shows
     "diverged at t = ... s" and no metric (:data:`NOT_MEASURED`).
 
     Parameters
@@ -163,8 +158,8 @@ MEAN_WINDOW = 0.05
 """Panel (g): the torques' moving mean over 50 ms, drawn over the chattering raw signals."""
 
 
-def _pyplot() -> Any:
-    from ..plotting import _pyplot as pyplot
+def pyplot() -> Any:
+    from ..plotting import pyplot
 
     return pyplot()
 
@@ -219,6 +214,47 @@ def _around(values: FloatArray, floor: float) -> tuple[float, float]:
     return low - margin, high + margin
 
 
+def _draw_path(xy: Any, r: ScenarioResult, s: FloatArray, diverged_at: float | None) -> None:
+    """Panel (a) of :func:`scenario_figure`: the path against the reference's."""
+    xy.plot(r.reference[:, 0], r.reference[:, 1], color="C0", label="reference", **REFERENCE_STYLE)
+    xy.plot(s[:, 0], s[:, 1], color="C0", label="robot", **MEASURED_STYLE)
+    xy.plot(*r.reference[0, :2], "o", color="C0", mfc="none", label="reference start")
+    xy.plot(*s[0, :2], "o", color="C0", label="robot start")
+    if diverged_at is not None:
+        xy.plot(*s[-1, :2], "X", color="red", ms=9, zorder=5, label=f"diverged at t = {diverged_at:.3f} s")
+    _path_limits(xy, r.reference, [s[:, :2]], capped=diverged_at is not None)
+    xy.set(xlabel="x (m)", ylabel="y (m)", title="(a) path")
+
+
+def _draw_torques(torque: Any, zoom: Any, r: ScenarioResult, tu: FloatArray, applied: FloatArray) -> None:
+    """Panels (g) and (h) of :func:`scenario_figure`: the applied torques, their mean, a zoom."""
+    width = max(1, round(MEAN_WINDOW / (r.t[1] - r.t[0]))) if len(r.t) > 1 else 1
+    for k, (name, colour, mean_width) in enumerate((("τ_R", "C0", 2.6), ("τ_L", "C1", 1.0))):
+        torque.plot(tu, applied[:, k], color=colour, lw=0.4, alpha=0.3, label=f"{name} (applied)")
+        if len(tu) >= width:  # the mean over the chattering: τ_R wide under τ_L thin, both show
+            mean = np.convolve(applied[:, k], np.ones(width) / width, mode="valid")
+            torque.plot(tu[width - 1 :] - (width - 1) / 2 * (r.t[1] - r.t[0]), mean, color=colour, lw=mean_width,
+                        alpha=0.8, zorder=3 + k, label=f"{name}, {1000 * MEAN_WINDOW:g} ms mean")  # fmt: skip
+    torque.set(title="(g) applied torques", ylabel="torque (N m)")
+    last = float(tu[-1]) if len(tu) else 0.0
+    z0 = ZOOM_START if last >= ZOOM_START + ZOOM_LENGTH else max(0.0, last - ZOOM_LENGTH)
+    inside = (tu >= z0 - 1e-9) & (tu <= z0 + ZOOM_LENGTH + 1e-9)
+    zoom.step(tu[inside], applied[inside, 0], where="post", color="C0", lw=2.2, alpha=0.6, label="τ_R (applied)")
+    zoom.step(tu[inside], applied[inside, 1], where="post", color="C1", lw=1.0, label="τ_L (applied)")
+    zoom.set(title=f"(h) applied torques, zoom: {1000 * ZOOM_LENGTH:g} ms from t = {z0:g} s (held over each sample)",
+             ylabel="torque (N m)", xlabel="t (s)")  # fmt: skip
+
+
+def _cap_diverged(panels: dict[str, Any], r: ScenarioResult, ref: FloatArray, commanded: FloatArray) -> None:
+    """A diverged run's panels cover its references and commands with a margin, not its blow-up."""
+    lows, highs = np.nanmin(r.reference[:, :2]), np.nanmax(r.reference[:, :2])
+    _cap(panels["b"], lows - DIVERGENCE_DISTANCE, highs + DIVERGENCE_DISTANCE)
+    _cap(panels["c"], float(np.nanmin(ref[:, 2])) - np.pi, float(np.nanmax(ref[:, 2])) + np.pi)
+    _cap(panels["d"], -1.1 * DIVERGENCE_DISTANCE, 1.1 * DIVERGENCE_DISTANCE)
+    _cap(panels["e"], *_around(commanded[:, 0], 0.5))
+    _cap(panels["f"], *_around(commanded[:, 1], 0.5))
+
+
 def scenario_figure(r: ScenarioResult, p: RobotParameters) -> Any:
     """The figure of one run, laid out like the paper's Figs. 6-9 (panels a-h).
 
@@ -249,7 +285,7 @@ def scenario_figure(r: ScenarioResult, p: RobotParameters) -> Any:
     >>> figure.axes[0].get_xlabel(), figure.axes[0].get_ylabel()
     ('x (m)', 'y (m)')
     """
-    plt = _pyplot()
+    plt = pyplot()
     n = _kept(r)
     t, s, ref = r.t[:n], r.state[:n], r.reference[:n]
     u = min(n, len(r.t) - 1)  # samples of the inputs (one fewer than of the state)
@@ -261,15 +297,7 @@ def scenario_figure(r: ScenarioResult, p: RobotParameters) -> Any:
     start = float(m.get("measured_from_s", 0.0))
     figure = plt.figure(figsize=(13, 17), layout="constrained")
     panels = figure.subplot_mosaic([["a", "b"], ["a", "c"], ["d", "e"], ["f", "g"], ["h", "h"]])
-    xy = panels["a"]
-    xy.plot(r.reference[:, 0], r.reference[:, 1], color="C0", label="reference", **REFERENCE_STYLE)
-    xy.plot(s[:, 0], s[:, 1], color="C0", label="robot", **MEASURED_STYLE)
-    xy.plot(*r.reference[0, :2], "o", color="C0", mfc="none", label="reference start")
-    xy.plot(*s[0, :2], "o", color="C0", label="robot start")
-    if diverged_at is not None:
-        xy.plot(*s[-1, :2], "X", color="red", ms=9, zorder=5, label=f"diverged at t = {diverged_at:.3f} s")
-    _path_limits(xy, r.reference, [s[:, :2]], capped=diverged_at is not None)
-    xy.set(xlabel="x (m)", ylabel="y (m)", title="(a) path")
+    _draw_path(panels["a"], r, s, diverged_at)
     heading_error = np.angle(np.exp(1j * (ref[:, 2] - s[:, 2])))
     series = {
         "b": ("(b) position against the reference", "position (m)", [(0, "x", "x_r", "C0"), (1, "y", "y_r", "C1")]),
@@ -295,23 +323,7 @@ def scenario_figure(r: ScenarioResult, p: RobotParameters) -> Any:
         ax.plot(tu, commanded[:, k], color="C0", label=ref_name, **REFERENCE_STYLE)
         ax.plot(t, measured, color="C0", label=name, **MEASURED_STYLE)
         ax.set(title=title, ylabel=ylabel)
-    torque = panels["g"]
-    width = max(1, round(MEAN_WINDOW / (r.t[1] - r.t[0]))) if len(r.t) > 1 else 1
-    for k, (name, colour, mean_width) in enumerate((("τ_R", "C0", 2.6), ("τ_L", "C1", 1.0))):
-        torque.plot(tu, applied[:, k], color=colour, lw=0.4, alpha=0.3, label=f"{name} (applied)")
-        if len(tu) >= width:  # the mean over the chattering: τ_R wide under τ_L thin, both show
-            mean = np.convolve(applied[:, k], np.ones(width) / width, mode="valid")
-            torque.plot(tu[width - 1 :] - (width - 1) / 2 * (r.t[1] - r.t[0]), mean, color=colour, lw=mean_width,
-                        alpha=0.8, zorder=3 + k, label=f"{name}, {1000 * MEAN_WINDOW:g} ms mean")  # fmt: skip
-    torque.set(title="(g) applied torques", ylabel="torque (N m)")
-    zoom = panels["h"]
-    last = float(tu[-1]) if len(tu) else 0.0
-    z0 = ZOOM_START if last >= ZOOM_START + ZOOM_LENGTH else max(0.0, last - ZOOM_LENGTH)
-    inside = (tu >= z0 - 1e-9) & (tu <= z0 + ZOOM_LENGTH + 1e-9)
-    zoom.step(tu[inside], applied[inside, 0], where="post", color="C0", lw=2.2, alpha=0.6, label="τ_R (applied)")
-    zoom.step(tu[inside], applied[inside, 1], where="post", color="C1", lw=1.0, label="τ_L (applied)")
-    zoom.set(title=f"(h) applied torques, zoom: {1000 * ZOOM_LENGTH:g} ms from t = {z0:g} s (held over each sample)",
-             ylabel="torque (N m)", xlabel="t (s)")  # fmt: skip
+    _draw_torques(panels["g"], panels["h"], r, tu, applied)
     for key in "bcdefg":
         ax = panels[key]
         ax.set_xlim(0.0, end)
@@ -319,12 +331,7 @@ def scenario_figure(r: ScenarioResult, p: RobotParameters) -> Any:
         if diverged_at is not None:
             ax.axvline(diverged_at, label=f"diverged at t = {diverged_at:.3f} s", **DIVERGED_STYLE)
     if diverged_at is not None:
-        lows, highs = np.nanmin(r.reference[:, :2]), np.nanmax(r.reference[:, :2])
-        _cap(panels["b"], lows - DIVERGENCE_DISTANCE, highs + DIVERGENCE_DISTANCE)
-        _cap(panels["c"], float(np.nanmin(ref[:, 2])) - np.pi, float(np.nanmax(ref[:, 2])) + np.pi)
-        _cap(panels["d"], -1.1 * DIVERGENCE_DISTANCE, 1.1 * DIVERGENCE_DISTANCE)
-        _cap(panels["e"], *_around(commanded[:, 0], 0.5))
-        _cap(panels["f"], *_around(commanded[:, 1], 0.5))
+        _cap_diverged(panels, r, ref, commanded)
     for ax in panels.values():
         _legend(ax)
     title = f"HDFSMC, scenario '{r.name}' ({m['map']})"
@@ -358,7 +365,7 @@ def compare_figure(runs: list[ScenarioResult]) -> Any:
     >>> [ax.get_ylabel() for ax in figure.axes]
     ['y (m)', 'position error (m)']
     """
-    plt = _pyplot()
+    plt = pyplot()
     figure, (path, error) = plt.subplots(1, 2, figsize=(13, 6.5), layout="constrained", width_ratios=(1, 1.4))
     reference = runs[0].reference
     path.plot(reference[:, 0], reference[:, 1], color="k", label="reference", **REFERENCE_STYLE)
@@ -416,7 +423,7 @@ def monte_carlo_figure(result: MonteCarloResult) -> Any:
     >>> figure.axes[0].get_xlabel()
     'final position error (m)'
     """
-    plt = _pyplot()
+    plt = pyplot()
     summary = result.summary()
     final = np.asarray(result.metrics["final_position_error"], dtype=float)
     diverged = np.asarray(result.metrics["diverged"], dtype=bool)
