@@ -157,6 +157,9 @@ class RuleBaseError(FuzzySlideError, ValueError):
             )
         )
 
+    def __reduce__(self) -> tuple[type[RuleBaseError], tuple[str, list[tuple[str, str]]]]:
+        return (type(self), (self.path, self.problems))  # picklable for worker processes
+
 
 class FileError(FuzzySlideError, OSError):
     """A file is not read or written as asked: not a regular file, or beyond a size limit.

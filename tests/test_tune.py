@@ -68,6 +68,7 @@ def _parameters(variable: InputVariable | OutputVariable) -> np.ndarray:
     return np.array([mf.parameters for _, mf in variable.terms])
 
 
+@pytest.mark.slow
 def test_output_terms_are_recovered(points: tuple[np.ndarray, np.ndarray]) -> None:
     train, held_out = points
     shifted = (-0.65, -0.27, 0.02, 0.33, 0.58)
@@ -84,6 +85,7 @@ def test_output_terms_are_recovered(points: tuple[np.ndarray, np.ndarray]) -> No
     assert held.max() <= 1e-6 * SPAN
 
 
+@pytest.mark.slow
 def test_input_terms_are_recovered_where_identifiable(points: tuple[np.ndarray, np.ndarray]) -> None:
     train, held_out = points
     s_terms = {"N": Triangle(-1.9, -1, 0.1), "Z": Triangle(-0.95, 0.05, 1.0), "P": Triangle(-0.1, 1, 2.3)}
@@ -109,6 +111,7 @@ def _one_input(low: Trapezoid | Triangle, mid: Gaussian | Triangle) -> MamdaniSy
     return MamdaniSystem([x], [OutputVariable("y", 0, 1, terms)], rules)
 
 
+@pytest.mark.slow  # seconds: ~200 optimizer steps to reach 1e-6
 def test_trapezoid_terms_are_recovered() -> None:
     start = _one_input(Trapezoid(0.0, 0.1, 0.2, 0.4), Triangle(0.3, 0.5, 0.7))
     truth = _one_input(Trapezoid(0.02, 0.12, 0.15, 0.38), Triangle(0.33, 0.46, 0.72))
@@ -121,6 +124,7 @@ def test_trapezoid_terms_are_recovered() -> None:
         assert np.abs(fitted - np.array(truth.outputs[0].term(name).parameters)).max() <= 1e-6
 
 
+@pytest.mark.slow  # seconds: Gaussians integrate by adaptive quadrature
 def test_gaussian_terms_are_tuned() -> None:
     # Gaussians integrate by adaptive quadrature (slower): a few iterations only.
     start = _one_input(Triangle(-0.3, 0.1, 0.4), Gaussian(0.5, 0.1))
@@ -133,6 +137,7 @@ def test_gaussian_terms_are_tuned() -> None:
     assert result.rms_after["y"] < result.rms_before["y"] / 20
 
 
+@pytest.mark.slow  # seconds: two full fits (with and without symmetry)
 def test_keep_symmetry_keeps_the_surface_odd(points: tuple[np.ndarray, np.ndarray]) -> None:
     train, held_out = points
     lopsided = {
@@ -165,6 +170,7 @@ def test_keep_symmetry_needs_mirror_rules_and_symmetric_untuned_variables(
         fit(shifted, train, np.zeros(len(train)), keep_symmetry=True)
 
 
+@pytest.mark.slow
 def test_peaks_stay_in_range_and_in_order(points: tuple[np.ndarray, np.ndarray]) -> None:
     train, _ = points
     # Targets that pull the terms across one another: the order holds anyway.
@@ -179,6 +185,7 @@ def test_peaks_stay_in_range_and_in_order(points: tuple[np.ndarray, np.ndarray])
     assert result.rms_after["u"] < result.rms_before["u"]
 
 
+@pytest.mark.slow
 def test_table2_at_the_nodes_reaches_the_closed_form_and_no_better() -> None:
     """The paper's Table 2 from Table 1's labels: the best residual any output terms can reach.
 
@@ -261,6 +268,7 @@ def table_files(tmp_path: Path) -> tuple[str, str]:
     return rulebase, _write(tmp_path / "data.csv", "ds,u,s\n" + rows)
 
 
+@pytest.mark.slow
 def test_cli_fit_writes_an_editable_rule_base_with_a_header(
     table_files: tuple[str, str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -366,7 +374,7 @@ def test_unordered_terms_need_keep_order_false(points: tuple[np.ndarray, np.ndar
     targets = small_system().evaluate(train)["u"]
     with pytest.raises(ParameterError, match=r"not in ascending order of their peaks .'NS' at 0 before 'ZE' at -0.3"):
         fit(system, train, targets)
-    result = fit(system, train, targets, keep_order=False)
+    result = fit(system, train, targets, keep_order=False, max_evaluations=3)  # a few steps suffice
     assert not result.keep_order and "order not kept" in result.summary()
     assert result.rms_after["u"] < result.rms_before["u"]
 
