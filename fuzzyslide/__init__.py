@@ -11,6 +11,7 @@ The main entry points:
 - :func:`load`, :func:`save` -- rule-base files (``.toml``, ``.fll``, ``.fis``) and lookups;
 - :func:`load_shipped`, :func:`copy_shipped` -- the rule bases that ship with the package;
 - :class:`LookupTable`, :func:`compile_lookup` -- a rule base compiled to a table;
+- :class:`~fuzzyslide.maps.FuzzyMap` -- what a rule base, a table or a map of your own offers;
 - :class:`FuzzySlidingModeController`, :func:`simulate` -- fuzzy sliding-mode control of your plant.
 
 Examples
@@ -37,6 +38,7 @@ from .files import load, save
 from .fsmc import DecentralizedFSMC, FuzzySlidingModeController, SlidingSurface
 from .hedges import register_hedge
 from .lookup import LookupTable, compile_lookup
+from .maps import FuzzyMap
 from .membership import (
     MEMBERSHIP_FUNCTIONS,
     Bell,
@@ -78,6 +80,7 @@ __all__ = [
     "DecentralizedFSMC",
     "DifferenceOfSigmoids",
     "EvaluationError",
+    "FuzzyMap",
     "FuzzySlideError",
     "FuzzySlidingModeController",
     "Gaussian",

@@ -12,11 +12,13 @@ from ._typing import FloatArray
 from .engine import MamdaniSystem
 
 __all__ = [
+    "axis_label",
     "difference_figure",
     "plot_difference",
     "plot_surface",
     "plot_table",
     "plot_terms",
+    "pyplot",
     "save_figure",
     "surface_figure",
     "table_figure",
@@ -24,7 +26,24 @@ __all__ = [
 ]
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
+    """``matplotlib.pyplot``, imported on first use with the Agg backend unless one was chosen.
+
+    The library draws without a screen (PNG files): the Agg backend is selected when nothing else
+    was, and matplotlib is imported only when a figure is made, not when fuzzyslide is imported.
+
+    Returns
+    -------
+    module
+        ``matplotlib.pyplot``.
+
+    Examples
+    --------
+    >>> from fuzzyslide.plotting import pyplot
+    >>> plt = pyplot()
+    >>> figure = plt.figure()
+    >>> plt.close(figure)
+    """
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -74,7 +93,7 @@ def save_figure(figure: Any, path: str | os.PathLike[str]) -> Path:
         with atomic_output(target) as stream:
             figure.savefig(stream, dpi=120, format="png")
     finally:
-        _pyplot().close(figure)
+        pyplot().close(figure)
     return target
 
 
@@ -236,12 +255,34 @@ DIMENSIONLESS = "–"
 """The unit of a dimensionless quantity in an axis label: ``s (normalized, –)``, ``μ (–)``."""
 
 
-def _quantity(name: str, variable: Any = None, low: float | None = None, high: float | None = None) -> str:
+def axis_label(name: str, variable: Any = None, low: float | None = None, high: float | None = None) -> str:
     """An axis label for a fuzzy variable or a lookup's input: its name and its unit.
 
     A variable with a ``unit`` attribute is labelled with it; a universe ``[-1, 1]`` or ``[0, 1]``
     (from the variable, or ``low`` and ``high``) is a normalized, dimensionless quantity, as the
     FSMC's maps are; any other universe is in the rule base's own units, which it does not name.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name.
+    variable : object, optional
+        A linguistic variable (its ``unit``, ``low`` and ``high`` are read if present).
+    low, high : float, optional
+        The universe, when there is no variable (a lookup's axis).
+
+    Returns
+    -------
+    str
+        ``"name (unit)"``.
+
+    Examples
+    --------
+    >>> from fuzzyslide.plotting import axis_label
+    >>> axis_label("s", low=-1.0, high=1.0)
+    's (normalized, –)'
+    >>> axis_label("speed", low=0.0, high=3.0)
+    'speed (rule-base units)'
     """
     unit = getattr(variable, "unit", None)
     if unit:
@@ -259,10 +300,10 @@ def _grid_quantities(system: Any) -> tuple[list[tuple[float, float]], list[str]]
     if hasattr(system, "row_breakpoints"):  # a lookup table: its grid, no variables
         axes = (system.row_breakpoints, system.column_breakpoints)
         ranges = [(float(a[0]), float(a[-1])) for a in axes]
-        labels = [_quantity(n, low=lo, high=hi) for n, (lo, hi) in zip(names, ranges, strict=True)]
+        labels = [axis_label(n, low=lo, high=hi) for n, (lo, hi) in zip(names, ranges, strict=True)]
     else:
         ranges = [(v.low, v.high) for v in system.inputs[:2]]
-        labels = [_quantity(v.name, v) for v in system.inputs[:2]]
+        labels = [axis_label(v.name, v) for v in system.inputs[:2]]
     return ranges, labels
 
 
@@ -292,7 +333,7 @@ def terms_figure(system: MamdaniSystem, *, samples: int = 801) -> Any:
     >>> figure.axes[0].get_xlabel(), figure.axes[0].get_ylabel()
     ('s (normalized, –)', 'membership μ (–)')
     """
-    plt = _pyplot()
+    plt = pyplot()
     variables = [("input", v) for v in system.inputs] + [("output", v) for v in system.outputs]
     figure, axes = plt.subplots(
         len(variables), 1, figsize=(8, 2.6 * len(variables)), squeeze=False, layout="constrained"
@@ -309,7 +350,7 @@ def terms_figure(system: MamdaniSystem, *, samples: int = 801) -> Any:
             ax.annotate(name, (at, top), xytext=(0, 2), textcoords="offset points", ha=align, va="bottom",
                         fontsize="small", color=line.get_color())  # fmt: skip
         ax.set(xlim=(v.low, v.high), ylim=(-0.02, 1.2), title=f"{role} {v.name}: {len(v.terms)} terms")
-        ax.set(xlabel=_quantity(v.name, v), ylabel=f"membership μ ({DIMENSIONLESS})")
+        ax.set(xlabel=axis_label(v.name, v), ylabel=f"membership μ ({DIMENSIONLESS})")
     return figure
 
 
@@ -350,12 +391,12 @@ def surface_figure(system: Any, *, output: str | None = None, grid: int = 101, i
         raise ValueError(f"a control surface needs exactly two inputs, but the system has {len(system.input_names)}")
     from matplotlib.ticker import MaxNLocator
 
-    plt = _pyplot()
+    plt = pyplot()
     name = output or system.output_names[0]
     row_name, column_name = system.input_names
     ranges, labels = _grid_quantities(system)
     chosen = next((v for v in getattr(system, "outputs", ()) if v.name == name), None)
-    value_label = _quantity(name, chosen) if chosen is not None else f"{name} (lookup's units)"
+    value_label = axis_label(name, chosen) if chosen is not None else f"{name} (lookup's units)"
     xs = np.linspace(*ranges[0], grid)
     ys = np.linspace(*ranges[1], grid)
     grid_x, grid_y = np.meshgrid(xs, ys, indexing="ij")
@@ -411,7 +452,7 @@ def table_figure(system: MamdaniSystem, *, table: int = 0) -> Any:
     """
     if not system.rule_tables:
         raise ValueError("the system has no rule table to plot (its rules are statements)")
-    plt = _pyplot()
+    plt = pyplot()
     rules = system.rule_tables[table]
     output = next(v for v in system.outputs if v.name == rules.output_variable)
     order = {name: k for k, name in enumerate(output.term_names)}
@@ -467,15 +508,15 @@ def difference_figure(
     >>> figure.axes[0].get_xlabel()
     's (normalized, –)'
     """
-    plt = _pyplot()
+    plt = pyplot()
     figure, ax = plt.subplots(figsize=(7.5, 6), layout="constrained")
     grid_x, grid_y = np.meshgrid(axes[0], axes[1], indexing="ij")
     mesh = ax.pcolormesh(grid_x, grid_y, difference, cmap="magma", shading="auto")
     i, j = np.unravel_index(int(np.nanargmax(difference)), difference.shape)
     ax.plot(axes[0][i], axes[1][j], "o", mfc="none", mec="cyan", ms=12, mew=1.5)
     figure.colorbar(mesh, ax=ax, label=value_label or "|difference| (unit of the output)")
-    ax.set(aspect="equal", xlabel=_quantity(names[0], low=axes[0][0], high=axes[0][-1]))
-    ax.set_ylabel(_quantity(names[1], low=axes[1][0], high=axes[1][-1]))
+    ax.set(aspect="equal", xlabel=axis_label(names[0], low=axes[0][0], high=axes[0][-1]))
+    ax.set_ylabel(axis_label(names[1], low=axes[1][0], high=axes[1][-1]))
     where = f"{names[0]} = {axes[0][i]:.3g}, {names[1]} = {axes[1][j]:.3g}"
     ax.set_title(f"{title}\nmax {difference[i, j]:.3g} at {where} (circled)", fontsize=9)
     return figure

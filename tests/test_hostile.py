@@ -114,6 +114,7 @@ def fails_cleanly(capsys: pytest.CaptureFixture[str], argv: list[str], *named: s
 
 
 @pytest.mark.skipif(INSIDE_BOUNDED, reason="this is the bounded process")
+@pytest.mark.slow
 def test_memory_hungry_cases_in_a_bounded_process() -> None:
     def limit() -> None:
         resource.setrlimit(resource.RLIMIT_AS, (BOUNDED_ADDRESS_SPACE, BOUNDED_ADDRESS_SPACE))
@@ -301,6 +302,7 @@ def test_ctrl_c_ends_with_130_and_one_line(monkeypatch: pytest.MonkeyPatch, caps
     assert err == "fuzzyslide show: interrupted\n"
 
 
+@pytest.mark.slow
 def test_a_broken_pipe_is_quiet(tmp_path: Path) -> None:
     command = [sys.executable, "-m", "fuzzyslide", "show", str(TABLE1)]
     child = subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
@@ -405,6 +407,7 @@ def test_errors_name_the_users_file(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert target.read_text() == "old\n" and _leftovers(tmp_path) == []
 
 
+@pytest.mark.slow
 def test_a_file_too_large_for_the_disk_quota_names_the_file(tmp_path: Path) -> None:
     """A real write error from the kernel (EFBIG under RLIMIT_FSIZE, as ENOSPC on a full disk)."""
     out = tmp_path / "out.csv"
@@ -504,6 +507,7 @@ HOSTILE_TABLES = [
 @needs_cc
 @pytest.mark.parametrize("method", ["bilinear", "nearest"])
 @pytest.mark.parametrize(("row", "column", "output", "function", "x", "y"), HOSTILE_TABLES)
+@pytest.mark.slow
 def test_c_header_with_hostile_names_compiles_and_agrees_with_evaluate(
     tmp_path: Path, method: str, row: str, column: str, output: str, function: str, x: str, y: str
 ) -> None:
@@ -608,6 +612,7 @@ CASES = [
 
 
 @pytest.mark.parametrize(("fmt", "where", "name"), CASES, ids=[f"{f}-{w}-{n!r}" for f, w, n in CASES])
+@pytest.mark.slow
 def test_written_names_read_back_the_same_or_are_refused(tmp_path: Path, fmt: str, where: str, name: str) -> None:
     system = _named_system(where, name)
     path = tmp_path / f"hostile.{fmt}"

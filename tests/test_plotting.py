@@ -46,6 +46,7 @@ def _close(figure: Any) -> None:
         pytest.param(lambda: plotting.table_figure(_table1()), id="table"),
     ],
 )
+@pytest.mark.slow
 def test_rule_base_figures_are_readable(build: Any) -> None:
     figure = build()
     try:
@@ -80,11 +81,12 @@ def test_a_universe_other_than_the_normalized_one_is_in_rule_base_units() -> Non
     from fuzzyslide import InputVariable, triangular_partition
 
     variable = InputVariable("temperature", 0.0, 80.0, triangular_partition(["cold", "hot"], 0.0, 80.0))
-    assert plotting._quantity("temperature", variable) == "temperature (rule-base units)"
-    assert plotting._quantity("s", low=-1.0, high=1.0) == "s (normalized, –)"
-    assert UNIT.search(plotting._quantity("temperature", variable))
+    assert plotting.axis_label("temperature", variable) == "temperature (rule-base units)"
+    assert plotting.axis_label("s", low=-1.0, high=1.0) == "s (normalized, –)"
+    assert UNIT.search(plotting.axis_label("temperature", variable))
 
 
+@pytest.mark.slow
 def test_plot_commands_still_write_pngs(tmp_path: Path) -> None:
     for kind, write in (
         ("terms", lambda p: plotting.plot_terms(_table1(), p, samples=51)),

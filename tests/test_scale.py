@@ -112,6 +112,7 @@ def _work(text: str) -> tuple[int, int]:
 
 
 @pytest.mark.usefixtures("counted_names")
+@pytest.mark.slow
 def test_loading_work_grows_linearly_with_the_terms() -> None:
     # 3 variables of n terms and n rules: doubling n doubles the file.  Quadratic steps (a
     # linear search per rule, a plan over all pairs of output terms) quadruple their part.

@@ -38,6 +38,7 @@ def test_round_trip_of_the_paper_system() -> None:
     assert all(len(mf.points) <= 5 for _, mf in back.inputs[0].terms)  # type: ignore[attr-defined]
 
 
+@pytest.mark.slow
 def test_from_a_system_written_in_scikit_fuzzy() -> None:
     import skfuzzy as fuzz
     import skfuzzy.control as ctrl
@@ -68,6 +69,7 @@ def test_from_a_system_written_in_scikit_fuzzy() -> None:
     assert ours.rules[1].weight == 0.8
 
 
+@pytest.mark.slow
 def test_to_skfuzzy_with_or_not_and_weights() -> None:
     terms = {"lo": Triangle(-1, 0, 1), "mid": Trapezoid(0, 0.4, 0.6, 1), "hi": Triangle(0, 1, 2)}
     system = MamdaniSystem(

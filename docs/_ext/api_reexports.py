@@ -4,10 +4,11 @@ Usage::
 
     .. reexports:: fuzzyslide
 
-It reads the package's ``__all__`` at build time, finds the module that defines each name (its
-``__module__``, or for data such as a registry dict the submodule whose ``__all__`` holds the same
-object) and renders a table: the name, linked to its one description on that module's page, the
-module, and the first line of the docstring. The list therefore follows ``__all__`` without being
+It reads the package's ``__all__`` at build time, finds the module that documents each name (the
+outermost module on the way to its ``__module__`` whose ``__all__`` lists it, or for data such as a
+registry dict the submodule whose ``__all__`` holds the same object) and renders a table: the
+name, linked to its one description on that module's page, the module, and the first line of the
+docstring. The list therefore follows ``__all__`` without being
 edited by hand, and no object is described twice.
 """
 
@@ -40,6 +41,14 @@ def _home(package: ModuleType, name: str, value: Any, modules: list[ModuleType])
     """The module that defines ``value`` (exported from ``package`` as ``name``), or None."""
     module = getattr(value, "__module__", None)
     if (inspect.isclass(value) or inspect.isfunction(value)) and module and module != package.__name__:
+        # A package split into submodules documents what its __all__ lists on its own page: the home
+        # is the outermost module below ``package`` that lists the name (fuzzyslide.membership, not
+        # fuzzyslide.membership.linear, for Triangle).
+        parts = str(module).split(".")
+        for depth in range(len(package.__name__.split(".")) + 1, len(parts) + 1):
+            candidate = importlib.import_module(".".join(parts[:depth]))
+            if name in getattr(candidate, "__all__", ()) and getattr(candidate, name, None) is value:
+                return candidate.__name__
         return str(module)
     for candidate in modules:
         if name in getattr(candidate, "__all__", ()) and getattr(candidate, name, None) is value:
@@ -97,6 +106,51 @@ class Reexports(SphinxDirective):
         return container.children
 
 
+def _all_submodules(package: ModuleType) -> list[ModuleType]:
+    found = []
+    for module in _submodules(package):
+        found.append(module)
+        if hasattr(module, "__path__"):
+            found += _all_submodules(module)
+    return found
+
+
+_analyze = ModuleAnalyzer.analyze
+
+
+def _analyze_with_submodule_attributes(self: ModuleAnalyzer) -> None:
+    """Source analysis of a module, plus, for a package of fuzzyslide's, the documentation of the
+    data (constants, registries) that its ``__all__`` re-exports from its submodules.
+
+    A module that grew into a package keeps its page (its classes and functions are documented
+    there through ``__all__``), but the string under a constant lives in the submodule's source,
+    which autodoc does not read for the package: without this, ``MEMBERSHIP_FUNCTIONS`` or
+    ``GRID_CHUNK_POINTS`` would silently drop off the pages they were documented on.
+    """
+    first = not self._analyzed
+    _analyze(self)
+    if not first or not self.modname.startswith("fuzzyslide."):
+        return
+    try:
+        module = importlib.import_module(self.modname)
+    except ImportError:
+        return
+    if not hasattr(module, "__path__"):
+        return
+    submodules = _all_submodules(module)
+    for name in getattr(module, "__all__", ()):
+        value = getattr(module, name, None)
+        if ("", name) in self.attr_docs or inspect.isclass(value) or inspect.isroutine(value):
+            continue
+        for sub in submodules:
+            if name in getattr(sub, "__all__", ()) and getattr(sub, name, None) is value:
+                docs = ModuleAnalyzer.for_module(sub.__name__).find_attr_docs().get(("", name))
+                if docs:
+                    self.attr_docs["", name] = docs
+                break
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
+    ModuleAnalyzer.analyze = _analyze_with_submodule_attributes  # type: ignore[method-assign]
     app.add_directive("reexports", Reexports)
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}
