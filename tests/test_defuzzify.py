@@ -227,3 +227,60 @@ def test_unsupported_exact_combinations_fail_at_build() -> None:
         {"g": m.Gaussian(2, 1)}, ["if x is on then y is g"], defuzzifier="mom", integration="midpoint:1000"
     )
     assert float(sampled.evaluate({"x": 0.0})["y"]) == pytest.approx(2.0, abs=4 / 1000)
+
+
+# ---- som / lom: by value (fuzzylite's) and by magnitude (MATLAB's)
+
+BY_VALUE_AND_MAGNITUDE = (
+    "smallest_of_maximum",
+    "largest_of_maximum",
+    "smallest_magnitude_of_maximum",
+    "largest_magnitude_of_maximum",
+)
+
+
+@pytest.mark.parametrize(
+    ("tops", "expected"),
+    [
+        ([(-8.0, -2.0)], (-8.0, -2.0, -2.0, -8.0)),  # MATLAB's documentation example: som -2, lom -8
+        ([(2.0, 8.0)], (2.0, 8.0, 2.0, 8.0)),  # positive: the two meanings agree
+        ([(-3.0, 5.0)], (-3.0, 5.0, 0.0, 5.0)),  # the plateau holds 0: the smallest magnitude is 0
+        ([(-4.0, 4.0)], (-4.0, 4.0, 0.0, -4.0)),  # -4 and 4 tie in magnitude: the negative one, as MATLAB's
+        ([(-6.0, -5.0), (1.0, 3.0)], (-6.0, 3.0, 1.0, -6.0)),  # two plateaus
+        ([(-7.0, -7.0), (2.0, 2.0)], (-7.0, 2.0, 2.0, -7.0)),  # two isolated peaks (triangles)
+    ],
+)
+@pytest.mark.parametrize("integration", ["exact", "linspace:201"])
+def test_som_and_lom_by_value_and_by_magnitude(
+    tops: list[tuple[float, float]], expected: tuple[float, ...], integration: str
+) -> None:
+    """Trapezoids (or triangles) of plateau ``tops`` on [-10, 10], fully active: the maximum set is their union.
+
+    ``linspace:201`` has a node at every integer, so the sampled schemes land on the closed forms too.
+    """
+    terms = {f"t{k}": m.Trapezoid(a - 1.0, a, b, b + 1.0) for k, (a, b) in enumerate(tops)}
+    rules = [f"if x is on then y is {name}" for name in terms]
+    for key, value in zip(BY_VALUE_AND_MAGNITUDE, expected, strict=True):
+        system = _one_input(terms, rules, low=-10.0, high=10.0, defuzzifier=key, integration=integration)
+        got = float(system.evaluate({"x": 0.0})["y"])
+        assert got == pytest.approx(value, abs=EXACT_PL), (key, integration)
+
+
+def test_the_magnitude_defuzzifiers_give_nan_on_an_empty_set() -> None:
+    from fuzzyslide.defuzzify import DEFUZZIFIERS
+
+    x = np.linspace(-1.0, 1.0, 5)
+    for key in BY_VALUE_AND_MAGNITUDE[2:]:
+        assert np.isnan(DEFUZZIFIERS[key].sampled(x, np.zeros((1, 5)), "linspace")).all()
+
+
+def test_the_magnitude_defuzzifiers_are_rule_base_keys() -> None:
+    """The native format takes them by key (through the registry) and writes them back."""
+    from fuzzyslide.rulebase import dumps, loads
+
+    for key in BY_VALUE_AND_MAGNITUDE[2:]:
+        system = _one_input({"t": m.Trapezoid(-9.0, -8.0, -2.0, -1.0)}, ["if x is on then y is t"], low=-10.0,
+                            high=10.0, defuzzifier=key)  # fmt: skip
+        back = loads(dumps(system))
+        assert back.settings["defuzzifier"] == key
+        assert float(back.evaluate({"x": 0.0})["y"]) == float(system.evaluate({"x": 0.0})["y"])

@@ -13,6 +13,10 @@ key                      value
 ``mean_of_maximum``      mean of the set where f is largest (``mom``)
 ``smallest_of_maximum``  smallest x where f is largest (``som``)
 ``largest_of_maximum``   largest x where f is largest (``lom``)
+``smallest_magnitude_    the x of smallest ``|x|`` where f is largest (MATLAB's
+of_maximum``             ``som``)
+``largest_magnitude_     the x of largest ``|x|`` where f is largest (MATLAB's
+of_maximum``             ``lom``)
 ``weighted_average``     ``Σ w_r c_r / Σ w_r`` over rules: activation times the centre
                          of the rule's output term (the centre-average defuzzifier of
                          the paper's eq. 17); needs no integration
@@ -21,142 +25,54 @@ key                      value
 On samples, ``bisector`` follows the peer whose scheme it is: MATLAB's (the first
 sample where the running sum reaches half) for ``linspace``, fuzzylite's (the mean of
 the samples nearest to half) for ``midpoint``.  The maximum family takes the samples
-with the largest positive degree, as both peers do.  MATLAB's ``som``/``lom`` pick
-the smallest/largest *magnitude*; ours pick the smallest/largest value (fuzzylite's).
+with the largest positive degree, as both peers do.
+
+``som`` and ``lom`` have two meanings.  fuzzylite's ``SmallestOfMaximum`` and
+``LargestOfMaximum`` are the smallest and largest *value* among the points of maximum
+membership: ``smallest_of_maximum`` and ``largest_of_maximum`` (and the aliases ``som``,
+``lom``).  MATLAB's documented ``som`` and ``lom`` are the smallest and largest
+*magnitude*: ``smallest_magnitude_of_maximum`` and ``largest_magnitude_of_maximum``.  For
+a plateau over [-8, -2] the first pair gives -8 and -2, the second -2 and -8.  Where
+the maximum set contains 0 (a plateau over [-3, 5]) the smallest magnitude is 0; where
+two points tie in magnitude (a plateau over [-4, 4]) both magnitude defuzzifiers give
+the negative one, as MATLAB's ``defuzz`` does (the first of the points, in increasing x,
+of least or greatest magnitude).
 """
 
 from __future__ import annotations
 
-import warnings
-from abc import ABC, abstractmethod
-from typing import ClassVar
-
 import numpy as np
 
-from ._typing import BoolArray, FloatArray, IntArray
-from .errors import ParameterError, UnknownNameError
-from .integration import AdaptivePieces, ExactPieces, gauss_integral
+from .._typing import FloatArray, IntArray
+from ..errors import ParameterError, UnknownNameError
+from ..integration import AdaptivePieces, ExactPieces, gauss_integral
+from .base import Defuzzifier as Defuzzifier
+from .base import _divide, _nan_reduce
+from .maximum import MAGNITUDE_TIE_TOLERANCE as MAGNITUDE_TIE_TOLERANCE
+from .maximum import MAXIMUM_TIE_TOLERANCE as MAXIMUM_TIE_TOLERANCE
+from .maximum import LargestMagnitudeOfMaximum as LargestMagnitudeOfMaximum
+from .maximum import LargestOfMaximum as LargestOfMaximum
+from .maximum import MeanOfMaximum as MeanOfMaximum
+from .maximum import SmallestMagnitudeOfMaximum as SmallestMagnitudeOfMaximum
+from .maximum import SmallestOfMaximum as SmallestOfMaximum
 
 __all__ = [
     "DEFUZZIFIERS",
     "Bisector",
     "Centroid",
     "Defuzzifier",
+    "LargestMagnitudeOfMaximum",
     "LargestOfMaximum",
     "MeanOfMaximum",
+    "SmallestMagnitudeOfMaximum",
     "SmallestOfMaximum",
     "WeightedAverage",
     "lookup_defuzzifier",
     "register_defuzzifier",
 ]
 
-MAXIMUM_TIE_TOLERANCE = 1e-12
-"""Exact maximum family: degrees within this of the maximum count as maximal (the piece
-lines are rebuilt from Gauss nodes, which costs a few ulps)."""
-
 BISECTION_ITERATIONS = 60
 """Bisector on non-linear pieces: bisection steps (2**-60 of a piece is below rounding)."""
-
-
-def _nan_reduce(function: str, values: FloatArray) -> FloatArray:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        result: FloatArray = getattr(np, function)(values, axis=1)
-    return result
-
-
-class Defuzzifier(ABC):
-    """Base class: implement :meth:`sampled`, :meth:`exact` and (optionally) :meth:`adaptive`.
-
-    A defuzzifier is stateless; the registered instances live in
-    :data:`DEFUZZIFIERS`.  Subclasses take no constructor arguments.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from fuzzyslide.defuzzify import DEFUZZIFIERS, Defuzzifier
-    >>> {"centroid", "bisector", "mean_of_maximum", "weighted_average"} <= set(DEFUZZIFIERS)
-    True
-    >>> all(isinstance(d, Defuzzifier) for d in DEFUZZIFIERS.values())
-    True
-
-    A triangle peaked at 1, clipped at 0.5, sampled on [0, 2]:
-
-    >>> x = np.linspace(0.0, 2.0, 201)
-    >>> y = np.minimum(1.0 - np.abs(x - 1.0), 0.5)[None, :]
-    >>> round(float(DEFUZZIFIERS["centroid"].sampled(x, y, "linspace")[0]), 12)
-    1.0
-    """
-
-    key: ClassVar[str] = ""
-    integrates: ClassVar[bool] = True
-    """False for defuzzifiers computed from rule activations alone."""
-    supports_adaptive: ClassVar[bool] = True
-    """Whether :meth:`adaptive` is implemented (terms that are not piecewise linear)."""
-    supports_polynomial: ClassVar[bool] = True
-    """Whether :meth:`exact` handles pieces of degree above 1 (probabilistic-sum aggregation)."""
-
-    @abstractmethod
-    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
-        """Defuzzify sampled sets.
-
-        Parameters
-        ----------
-        x : ndarray, shape (M,)
-            Sample points.
-        y : ndarray, shape (n, M)
-            Aggregated degrees.
-        scheme : str
-            ``"linspace"`` or ``"midpoint"``.
-
-        Returns
-        -------
-        ndarray, shape (n,)
-            The crisp value of each row; NaN where the set is empty.
-        """
-
-    @abstractmethod
-    def exact(self, pieces: ExactPieces) -> FloatArray:
-        """Defuzzify exactly integrated sets.
-
-        Parameters
-        ----------
-        pieces : ExactPieces
-            The aggregated set of each of ``n`` rows, cut into polynomial pieces.
-
-        Returns
-        -------
-        ndarray, shape (n,)
-            The crisp value of each row; NaN where the set is empty.
-        """
-
-    def adaptive(self, pieces: AdaptivePieces) -> FloatArray:
-        """Defuzzify sets integrated by adaptive quadrature.
-
-        Parameters
-        ----------
-        pieces : AdaptivePieces
-            Converged quadrature panels of ``n`` rows.
-
-        Returns
-        -------
-        ndarray, shape (n,)
-            The crisp value of each row; NaN where the set is empty.
-
-        Raises
-        ------
-        NotImplementedError
-            If the defuzzifier does not support adaptive quadrature
-            (``supports_adaptive`` is false).
-        """
-        raise NotImplementedError(self.key)
-
-
-def _divide(numerator: FloatArray, denominator: FloatArray) -> FloatArray:
-    """``numerator / denominator`` where the denominator is positive, NaN elsewhere."""
-    out = np.full(np.shape(numerator), np.nan)
-    np.divide(numerator, denominator, out=out, where=denominator > 0.0)
-    return out
 
 
 class Centroid(Defuzzifier):
@@ -288,111 +204,6 @@ class Bisector(Defuzzifier):
         return np.where(valid, z, np.nan)
 
 
-class _MaximumFamily(Defuzzifier):
-    supports_adaptive = False
-    supports_polynomial = False
-    reduce: ClassVar[str] = "nanmean"
-
-    def sampled(self, x: FloatArray, y: FloatArray, scheme: str) -> FloatArray:
-        top = (y > 0) & (y == y.max(axis=1, keepdims=True))
-        return _nan_reduce(self.reduce, np.where(top, x, np.nan))
-
-    def exact(self, pieces: ExactPieces) -> FloatArray:
-        left, right = pieces.left, pieces.right
-        if pieces.f_left is None or pieces.f_right is None:
-            raise TypeError(f"{self.key} needs piecewise-linear pieces")
-        valid = right > left
-        fa = np.where(valid, pieces.f_left, -np.inf)
-        fb = np.where(valid, pieces.f_right, -np.inf)
-        top = np.maximum(fa.max(axis=1), fb.max(axis=1))[:, None]
-        at_left = fa >= top - MAXIMUM_TIE_TOLERANCE
-        at_right = fb >= top - MAXIMUM_TIE_TOLERANCE
-        smallest = np.minimum(
-            np.where(at_left, left, np.inf).min(axis=1), np.where(at_right, right, np.inf).min(axis=1)
-        )
-        largest = np.maximum(
-            np.where(at_left, left, -np.inf).max(axis=1), np.where(at_right, right, -np.inf).max(axis=1)
-        )
-        empty = top[:, 0] <= 0
-        return np.where(empty, np.nan, self._combine(smallest, largest, at_left & at_right, left, right))
-
-    def _combine(
-        self,
-        smallest: FloatArray,
-        largest: FloatArray,
-        plateau: BoolArray,
-        left: FloatArray,
-        right: FloatArray,
-    ) -> FloatArray:
-        raise NotImplementedError
-
-
-class MeanOfMaximum(_MaximumFamily):
-    """Mean of the set where f is largest.
-
-    Measure-weighted over plateaus; the middle of the smallest and largest maximiser
-    when the maximum is reached only at isolated points.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from fuzzyslide.defuzzify import MeanOfMaximum
-    >>> x = np.linspace(0.0, 2.0, 201)
-    >>> y = np.minimum(1.0 - np.abs(x - 1.0), 0.5)[None, :]  # plateau on [0.5, 1.5]
-    >>> round(float(MeanOfMaximum().sampled(x, y, "linspace")[0]), 12)
-    1.0
-    """
-
-    key = "mean_of_maximum"
-    reduce = "nanmean"
-
-    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
-        width = np.where(plateau, right - left, 0.0)
-        measure = width.sum(axis=1)
-        centre = (width * 0.5 * (left + right)).sum(axis=1)
-        return np.where(measure > 0, _divide(centre, measure), 0.5 * (smallest + largest))
-
-
-class SmallestOfMaximum(_MaximumFamily):
-    """Smallest x where f is largest.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from fuzzyslide.defuzzify import SmallestOfMaximum
-    >>> x = np.linspace(0.0, 2.0, 201)
-    >>> y = np.minimum(1.0 - np.abs(x - 1.0), 0.5)[None, :]  # plateau on [0.5, 1.5]
-    >>> round(float(SmallestOfMaximum().sampled(x, y, "linspace")[0]), 12)
-    0.5
-    """
-
-    key = "smallest_of_maximum"
-    reduce = "nanmin"
-
-    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
-        return smallest
-
-
-class LargestOfMaximum(_MaximumFamily):
-    """Largest x where f is largest.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from fuzzyslide.defuzzify import LargestOfMaximum
-    >>> x = np.linspace(0.0, 2.0, 201)
-    >>> y = np.minimum(1.0 - np.abs(x - 1.0), 0.5)[None, :]  # plateau on [0.5, 1.5]
-    >>> round(float(LargestOfMaximum().sampled(x, y, "linspace")[0]), 12)
-    1.5
-    """
-
-    key = "largest_of_maximum"
-    reduce = "nanmax"
-
-    def _combine(self, smallest, largest, plateau, left, right):  # type: ignore[no-untyped-def]
-        return largest
-
-
 class WeightedAverage(Defuzzifier):
     """Centre average over rules: ``Σ w_r c_r / Σ w_r`` (the engine computes it).
 
@@ -452,6 +263,8 @@ DEFUZZIFIERS: dict[str, Defuzzifier] = {
         MeanOfMaximum(),
         SmallestOfMaximum(),
         LargestOfMaximum(),
+        SmallestMagnitudeOfMaximum(),
+        LargestMagnitudeOfMaximum(),
         WeightedAverage(),
     )
 }
