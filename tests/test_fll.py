@@ -55,6 +55,12 @@ def _same_outputs(a: MamdaniSystem, b: MamdaniSystem) -> None:
 @given(fll_systems())
 @pytest.mark.slow
 def test_write_read_gives_the_same_system(system: MamdaniSystem) -> None:
+    magnitude = {"smallest_magnitude_of_maximum", "largest_magnitude_of_maximum"}
+    used = {out.defuzzifier or system.settings["defuzzifier"] for out in system.outputs}
+    if used & magnitude:  # MATLAB's som/lom, drawn from every registered defuzzifier: FLL cannot hold them
+        with pytest.raises(FuzzySlideError, match="by magnitude\\) has no fuzzylite equivalent"):
+            dumps_fll(system)
+        return
     text = dumps_fll(system)
     back = loads_fll(text, integration=str(system.integration))
     _same_outputs(system, back)
@@ -327,12 +333,11 @@ def test_every_fuzzylite_class_is_read_in_fuzzylite_parameter_order(term: str, e
 
 
 def test_fuzzylite_variations_are_read() -> None:
-    """Comments (whole line and trailing), blank lines, a defuzzifier's resolution, keys left to their
-    defaults (enabled, lock-range, aggregation, defuzzifier, default, activation, operators) read as
-    the plain file does; lock-range: true clips the input."""
+    """Comments (whole line and trailing), blank lines, keys left to their defaults (enabled, lock-range,
+    aggregation, defuzzifier, default, activation, operators) read as the plain file does; lock-range: true
+    clips the input."""
     varied = (
         BASE.replace("Engine: base\n", "# fuzzylite 6\n\nEngine: base  # the engine\n")
-        .replace("  defuzzifier: Centroid 100\n", "  defuzzifier: Centroid 500\n")
         .replace("  aggregation: Maximum\n", "")
         .replace("  activation: General\n", "")
         .replace("  conjunction: Minimum\n  disjunction: Maximum\n", "  disjunction: none\n")
@@ -424,3 +429,215 @@ def test_the_writer_refuses_a_user_defuzzifier(monkeypatch: pytest.MonkeyPatch) 
     system = _system(output_options={"defuzzifier": "middle"}, integration="midpoint:100")
     with pytest.raises(FuzzySlideError, match="^" + re.escape("output 'y': 'maximum' / 'middle' have no fuzzylite")):
         dumps_fll(system)
+
+
+# ---- several rule blocks: one set of operators (fuzzyslide's engine has one per system)
+
+SECOND_BLOCK = "RuleBlock: second\n  conjunction: {conjunction}\n  rule: if x is hi and v is hi then y is lo\n"
+"""A rule block appended to ``BASE`` (whose block says Minimum, Maximum, Minimum)."""
+
+
+def test_rule_blocks_with_different_operators_are_refused() -> None:
+    """fuzzylite applies each block's operators to its own rules: fuzzyslide cannot, so it refuses."""
+    text = BASE + SECOND_BLOCK.format(conjunction="AlgebraicProduct")
+    line = text.splitlines().index("RuleBlock: second") + 1
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fll(text, source="f.fll")
+    assert str(caught.value) == (
+        f"f.fll: line {line}: rule blocks with different operators are not supported: block 'second' "
+        f"(line {line}) has conjunction AlgebraicProduct, block 'rules' Minimum"
+    )
+
+
+def test_rule_blocks_differing_in_several_operators_name_each() -> None:
+    text = BASE + SECOND_BLOCK.format(conjunction="AlgebraicProduct").replace(
+        "  rule:", "  implication: AlgebraicProduct\n  rule:"
+    )
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fll(text, source="f.fll")
+    assert str(caught.value).endswith(
+        "has conjunction AlgebraicProduct and implication AlgebraicProduct, block 'rules' Minimum and Minimum"
+    )
+
+
+def test_rule_blocks_with_the_same_operators_read_as_one() -> None:
+    """The same operators (given again, or left out) in a second block: its rules join the first's."""
+    base = loads_fll(BASE)
+    for second in (
+        SECOND_BLOCK.format(conjunction="Minimum"),
+        SECOND_BLOCK.replace("  conjunction: {conjunction}\n", ""),
+    ):
+        two = loads_fll(BASE + second)
+        assert [str(r) for r in two.rules] == [*(str(r) for r in base.rules), "if x is hi and v is hi then y is lo"]
+        assert two.settings == base.settings
+
+
+@pytest.mark.peer
+def test_rule_blocks_with_the_same_operators_match_fuzzylite() -> None:
+    from tests.peers import require_peer
+
+    fl = require_peer("fuzzylite")
+    full = "  conjunction: Minimum\n  disjunction: Maximum\n  implication: Minimum\n  activation: General\n"
+    text = BASE + SECOND_BLOCK.replace("  conjunction: {conjunction}\n", full)  # pyfuzzylite needs them all
+    ours = loads_fll(text)
+    engine = fl.FllImporter().from_string(text)
+    points = np.random.default_rng(3).uniform(0.0, 1.0, (200, 2))
+    engine.input_variable("x").value = points[:, 0]
+    engine.input_variable("v").value = points[:, 1]
+    engine.process()
+    theirs = np.asarray(engine.output_variable("y").value, dtype=np.float64)
+    np.testing.assert_allclose(ours.evaluate(points)["y"], theirs, atol=1e-12, rtol=0)
+
+
+# ---- the defuzzifier's resolution: fuzzylite's midpoint sampling, one per system
+
+TWO_OUTPUTS = BASE.replace(
+    "RuleBlock: rules\n",
+    "OutputVariable: w\n  range: 0 1\n  defuzzifier: {w}\n  term: lo Triangle -1 0 1\n  term: hi Triangle 0 1 2\n"
+    "RuleBlock: rules\n",
+).replace("then y is lo\n", "then y is lo and w is lo\n")
+"""``BASE`` (y: ``Centroid 100``) with a second output ``w`` whose ``defuzzifier:`` line is ``{w}``."""
+
+
+def test_the_resolution_is_the_midpoint_integration() -> None:
+    """``Centroid N`` samples the midpoints of N divisions of the range: ``midpoint:N``, bit for bit."""
+    from fuzzyslide.integration import parse_integration
+
+    assert str(loads_fll(BASE).integration) == "midpoint:100"
+    assert str(loads_fll(BASE.replace("Centroid 100", "Bisector 7")).integration) == "midpoint:7"
+    assert str(loads_fll(BASE.replace("Centroid 100", "Centroid")).integration) == "exact"  # fuzzyslide's own
+    assert str(loads_fll(BASE, integration="linspace:11").integration) == "linspace:11"  # the override wins
+    assert str(loads_fll(TWO_OUTPUTS.format(w="Centroid 100")).integration) == "midpoint:100"
+    assert str(loads_fll(TWO_OUTPUTS.format(w="WeightedAverage")).integration) == "midpoint:100"
+    np.testing.assert_array_equal(parse_integration("midpoint:4").nodes(0.0, 1.0), [0.125, 0.375, 0.625, 0.875])
+
+
+@pytest.mark.parametrize(
+    ("w", "message"),
+    [
+        ("Centroid 200", "output 'w' (line 25) has 'Centroid 200', output 'y' 'Centroid 100'"),
+        (
+            "MeanOfMaximum",
+            "output 'w' (line 25) has 'MeanOfMaximum' (fuzzylite's default, 1000), output 'y' 'Centroid 100'",
+        ),
+    ],
+)
+def test_outputs_with_different_resolutions_are_refused(w: str, message: str) -> None:
+    text = TWO_OUTPUTS.format(w=w)
+    assert text.splitlines()[24] == f"  defuzzifier: {w}"
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fll(text, source="f.fll")
+    assert str(caught.value) == (
+        f"f.fll: line 25: outputs with different defuzzifier resolutions are not supported: {message}"
+    )
+    assert str(loads_fll(text, integration="exact").integration) == "exact"  # an override settles it
+
+
+@pytest.mark.parametrize("resolution", ["abc", "0", "-5", "2.5", "1000001", "100 5"])
+def test_a_resolution_that_is_no_sample_count_is_refused(resolution: str) -> None:
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fll(BASE.replace("Centroid 100", f"Centroid {resolution}"), source="f.fll")
+    assert str(caught.value) == (
+        "f.fll: line 18: defuzzifier: expected 'Centroid [resolution]', the resolution a whole number of samples "
+        f"from 1 to 1000000, but found 'Centroid {resolution}'"
+    )
+
+
+@pytest.mark.parametrize(
+    ("integration", "line"),
+    [("midpoint:250", "Centroid 250"), ("midpoint:1000", "Centroid 1000"), ("exact", "Centroid")],
+)
+def test_the_writer_writes_the_resolution_of_the_integration(integration: str, line: str) -> None:
+    system = _system(integration=integration)
+    text = dumps_fll(system)
+    assert f"  defuzzifier: {line}\n" in text
+    back = loads_fll(text)
+    assert back.integration == system.integration
+    _same_outputs(system, back)
+
+
+def test_the_writer_refuses_an_integration_fuzzylite_does_not_have() -> None:
+    with pytest.raises(FuzzySlideError) as caught:
+        dumps_fll(_system(integration="linspace:101"))
+    assert str(caught.value) == (
+        "output 'y': integration 'linspace:101' has no fuzzylite equivalent; fuzzylite's defuzzifiers sample the "
+        "midpoints of N divisions of the range ('midpoint:N', written as the defuzzifier's resolution N), or use "
+        "'exact'"
+    )
+    text = dumps_fll(_system(integration="linspace:101", defuzzifier="weighted_average"))  # integrates nothing
+    assert "  defuzzifier: WeightedAverage\n" in text
+
+
+@pytest.mark.parametrize(
+    ("key", "matlab", "fuzzylite", "by_value"),
+    [
+        ("smallest_magnitude_of_maximum", "som", "SmallestOfMaximum", "smallest_of_maximum"),
+        ("largest_magnitude_of_maximum", "lom", "LargestOfMaximum", "largest_of_maximum"),
+    ],
+)
+def test_the_writer_refuses_the_magnitude_defuzzifiers(key: str, matlab: str, fuzzylite: str, by_value: str) -> None:
+    """FLL has only fuzzylite's by-value som/lom; MATLAB's by-magnitude ones are refused, named."""
+    with pytest.raises(FuzzySlideError) as caught:
+        dumps_fll(_system(output_options={"defuzzifier": key}))
+    assert str(caught.value) == (
+        f"output 'y': defuzzifier '{key}' (MATLAB's {matlab}, by magnitude) has no fuzzylite equivalent; "
+        f"fuzzylite's {fuzzylite} is by value ('{by_value}')"
+    )
+    read = loads_fll(BASE.replace("Centroid 100", f"{fuzzylite} 100"))
+    assert read.outputs[0].defuzzifier == by_value
+
+
+# ---- conformance: fuzzylite's own .fld tables, the file's resolution honoured
+
+CONFORMANCE = "/work/shared/conformance/fuzzylite/examples/mamdani"
+"""fuzzylite's Mamdani examples with their .fld tables (read in place; the test skips where absent)."""
+CHAINED = {"Laundry.fll", "SimpleDimmerChained.fll", "SimpleDimmerInverse.fll"}
+"""Examples whose rules use an output variable as a condition (chained inference): refused."""
+FUZZYLITE_MACHEPS = 1e-6
+"""fuzzylite (6, which computed the tables) triggers a rule only if its activation exceeds 0 by more than
+this (``Rule::trigger``: ``Op::isGt(degree, 0.0)``, to within fuzzylite's precision); fuzzyslide (and
+pyfuzzylite 8) let every rule contribute."""
+
+
+def _as_fuzzylite(system: MamdaniSystem, inputs: dict[str, np.ndarray], output: str) -> np.ndarray:
+    """The output where every rule activated below FUZZYLITE_MACHEPS is left out, as fuzzylite computes it."""
+    result = system.inference(inputs)
+    activation = result.firing * np.array([rule.weight for rule in system.rules])
+    tiny = (activation > 0.0) & (activation < FUZZYLITE_MACHEPS)
+    values = result.outputs[output].copy()
+    for dropped in {tuple(np.flatnonzero(row)) for row in tiny if row.any()}:
+        rows = (tiny == np.isin(np.arange(len(system.rules)), dropped)).all(axis=1)
+        kept = [rule for k, rule in enumerate(system.rules) if k not in dropped]
+        reduced = MamdaniSystem(system.inputs, system.outputs, kept, **system.settings)
+        values[rows] = reduced.evaluate({name: v[rows] for name, v in inputs.items()})[output]
+    return values
+
+
+def _conformance_files() -> list[object]:
+    import glob
+    import os
+
+    found = sorted(glob.glob(os.path.join(CONFORMANCE, "**", "*.fll"), recursive=True))
+    return found or [pytest.param("(none)", marks=pytest.mark.skip(reason=f"{CONFORMANCE} is absent"))]
+
+
+@pytest.mark.parametrize("path", _conformance_files(), ids=lambda p: str(p).rsplit("mamdani/", 1)[-1])
+def test_fuzzylite_examples_match_their_fld_tables_at_the_files_resolution(path: str) -> None:
+    """Each example that loads matches its .fld to 1e-6 of the output range: where a rule's activation is
+    below 1e-6, as fuzzylite computes it (without that rule: those rows are off by up to 1.3e-6 otherwise)."""
+    import os
+
+    from fuzzyslide.fll import read_fll
+
+    if os.path.basename(path) in CHAINED:  # an output in a rule's condition: not supported
+        with pytest.raises(RuleBaseError, match="in the condition is an output variable"):
+            read_fll(path)
+        return
+    system = read_fll(path)
+    data = np.genfromtxt(path[:-4] + ".fld", names=True, dtype=float, deletechars="")
+    inputs = {name: data[name] for name in system.input_names}
+    for variable in system.outputs:
+        ours, theirs = _as_fuzzylite(system, inputs, variable.name), data[variable.name]
+        np.testing.assert_array_equal(np.isnan(ours), np.isnan(theirs), err_msg=f"{variable.name}: nan rows")
+        error = np.nanmax(np.abs(ours - theirs), initial=0.0) / (variable.high - variable.low)
+        assert error < 1e-6, f"{variable.name}: {error:.2e} of the range"

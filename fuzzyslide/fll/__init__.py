@@ -8,7 +8,12 @@ names follow fuzzylite's; they are mapped onto fuzzyslide's registries here.
 Not supported (an error names the line): Takagi-Sugeno terms (``Constant``,
 ``Linear``, ``Function``), ``Binary``, ``Arc``, ``SemiEllipse``, activation methods
 other than ``General``, disabled variables or blocks, ``lock-previous: true`` and hedges
-on consequents.  As fuzzylite's importer does, a key a section does not have (a typo
+on consequents.  fuzzyslide has one set of operators and one integration per system: rule
+blocks whose operators differ, and outputs whose defuzzifier resolutions differ, are refused
+(fuzzylite applies each block's operators to its own rules, each output's resolution to its
+own defuzzification).  MATLAB's by-magnitude ``som``/``lom``
+(``smallest_magnitude_of_maximum``, ...) have no FLL name: the writer refuses them.  As
+fuzzylite's importer does, a key a section does not have (a typo
 such as ``lock-rnage``) and a boolean other than ``true``/``false`` are refused.  Every
 problem of the file is reported at once, each with its line; a variable with a problem
 stays known by name, so the rules that use it report only problems of their own.
@@ -21,13 +26,14 @@ import os
 from pathlib import Path
 
 from .._io import atomic_write_text, read_input_text
+from ..defuzzify import DEFUZZIFIERS
 from ..engine import MamdaniSystem
 from ..errors import BuildError, FuzzySlideError, RuleBaseError
 from ..membership import MembershipFunction, PiecewiseLinear
 from ..rules import collapse_similar, locate_build_problems, propositions, statement_word_problem
 from .sections import _DEFUZZIFIERS, _NORMS, _TERMS, _FllReader, _line_order, _Problems, _scan_fll
 
-__all__ = ["read_fll", "write_fll"]
+__all__ = ["dumps_fll", "loads_fll", "read_fll", "write_fll"]
 
 _CLASS_OF = {cls: (name, order) for name, (cls, order) in _TERMS.items()}
 _NORM_NAMES = {v: k for k, v in _NORMS.items()}
@@ -38,8 +44,13 @@ def loads_fll(text: str, *, source: str = "<string>", integration: str | None = 
     """Read a Mamdani engine from FLL text.
 
     Input ``lock-range: false`` (fuzzylite's default) becomes ``out_of_range="none"``,
-    ``true`` becomes ``"clip"``.  The integration is fuzzyslide's ``exact`` unless
-    ``integration`` says otherwise (``"midpoint:1000"`` reproduces fuzzylite).
+    ``true`` becomes ``"clip"``.  The integration is the file's: fuzzylite's integral
+    defuzzifiers (``Centroid``, ``Bisector``, the maximum family) sample the midpoints of
+    ``N`` equal divisions of the output range, so ``defuzzifier: Centroid 200`` reads as
+    ``midpoint:200`` and reproduces fuzzylite.  A file that gives no resolution reads as
+    fuzzyslide's ``exact`` (fuzzylite would sample ``midpoint:1000``); ``integration``
+    overrides either.  The rules of several rule blocks are read as one rule base: the
+    blocks must have the same operators.
 
     Parameters
     ----------
@@ -48,7 +59,8 @@ def loads_fll(text: str, *, source: str = "<string>", integration: str | None = 
     source
         Name used in error messages (the file path).
     integration
-        Override the integration scheme.
+        Override the integration scheme (then the file's resolutions are not used, and
+        outputs whose resolutions differ are not refused).
 
     Returns
     -------
@@ -90,6 +102,8 @@ def loads_fll(text: str, *, source: str = "<string>", integration: str | None = 
         reader.section(section)
     reader.read_rules(scanned.headless)  # after every variable is known
     reader.check_parts(scanned.sections, scanned.headless)
+    if integration is None:
+        integration = reader.integration()
     if problems:  # in the order of the file, each kind of problem found on many lines said once
         raise RuleBaseError(source, collapse_similar(sorted(problems, key=_line_order)))
     operators = reader.operators
@@ -113,7 +127,8 @@ def read_fll(path: str | os.PathLike[str], *, integration: str | None = None) ->
     path
         The file.
     integration
-        Override the integration scheme (``"midpoint:1000"`` reproduces fuzzylite).
+        Override the integration scheme (otherwise the file's defuzzifier resolutions give
+        it, see :func:`loads_fll`).
 
     Returns
     -------
@@ -156,6 +171,31 @@ def _term_text(name: str, mf: MembershipFunction) -> str:
     return f"  term: {name} {kind} " + " ".join(_number(v) for v in numbers)
 
 
+_BY_VALUE = {
+    "smallest_magnitude_of_maximum": ("som", "SmallestOfMaximum"),
+    "largest_magnitude_of_maximum": ("lom", "LargestOfMaximum"),
+}
+"""MATLAB's som/lom (by magnitude), which FLL cannot hold: MATLAB's name and fuzzylite's by-value class."""
+
+
+def _resolution(system: MamdaniSystem, output: str, defuzzifier: str) -> str:
+    """The ``defuzzifier:`` line's resolution that reproduces the system's integration ("" for exact).
+
+    fuzzylite's integral defuzzifiers sample the midpoints of N divisions of the range, which is
+    ``midpoint:N``; ``exact`` is written without one (and read back as ``exact``).
+    """
+    scheme = system.integration
+    if not DEFUZZIFIERS[defuzzifier].integrates or scheme.kind == "exact":
+        return ""
+    if scheme.kind != "midpoint":
+        raise FuzzySlideError(
+            f"output '{output}': integration '{scheme}' has no fuzzylite equivalent; fuzzylite's "
+            "defuzzifiers sample the midpoints of N divisions of the range ('midpoint:N', written as "
+            "the defuzzifier's resolution N), or use 'exact'"
+        )
+    return f" {scheme.samples}"
+
+
 FLL_NAME_RULE = (
     "an FLL name must be one word: printable, without whitespace, '#' (a comment) or parentheses, "
     "and not a rule keyword (if, then, and, or, is, with)"
@@ -193,11 +233,15 @@ def dumps_fll(system: MamdaniSystem) -> str:
     -------
     str
         ``Engine:``, ``InputVariable:``, ``OutputVariable:`` and ``RuleBlock:`` sections.
+        The integration is written as each integral defuzzifier's resolution
+        (``midpoint:N``: ``Centroid N``; ``exact``: none, read back as ``exact``).
 
     Raises
     ------
     FuzzySlideError
-        If a term or operator has no fuzzylite equivalent.
+        If a term, operator, defuzzifier (MATLAB's by-magnitude ``som``/``lom``) or the
+        integration (``linspace``, when an output's defuzzifier integrates) has no
+        fuzzylite equivalent.
 
     Examples
     --------
@@ -205,6 +249,8 @@ def dumps_fll(system: MamdaniSystem) -> str:
     >>> lines = dumps_fll(paper_system()).splitlines()
     >>> lines[0], lines[-1]
     ('Engine: hdfsmc-table1', '  rule: if s is PH and ds is NH then u is ZE')
+    >>> [line for line in dumps_fll(paper_system(integration="midpoint:200")).splitlines() if "defuzzifier" in line]
+    ['  defuzzifier: Centroid 200']
     """
     _check_names(system)
     settings = system.settings
@@ -224,6 +270,12 @@ def dumps_fll(system: MamdaniSystem) -> str:
     for out in system.outputs:
         aggregation = out.aggregation or settings["aggregation"]
         defuzzifier = out.defuzzifier or settings["defuzzifier"]
+        if defuzzifier in _BY_VALUE:
+            raise FuzzySlideError(
+                f"output '{out.name}': defuzzifier '{defuzzifier}' (MATLAB's {_BY_VALUE[defuzzifier][0]}, by "
+                f"magnitude) has no fuzzylite equivalent; fuzzylite's {_BY_VALUE[defuzzifier][1]} is by value "
+                f"('{_DEFUZZIFIERS[_BY_VALUE[defuzzifier][1]]}')"
+            )
         if aggregation not in _NORM_NAMES or defuzzifier not in _DEFUZZIFIER_NAMES:
             raise FuzzySlideError(
                 f"output '{out.name}': '{aggregation}' / '{defuzzifier}' have no fuzzylite equivalent"
@@ -234,7 +286,7 @@ def dumps_fll(system: MamdaniSystem) -> str:
             f"  range: {_number(out.low)} {_number(out.high)}",
             "  lock-range: false",
             f"  aggregation: {_NORM_NAMES[aggregation]}",
-            f"  defuzzifier: {_DEFUZZIFIER_NAMES[defuzzifier]}",
+            f"  defuzzifier: {_DEFUZZIFIER_NAMES[defuzzifier]}{_resolution(system, out.name, defuzzifier)}",
             f"  default: {_number(out.default)}",
             "  lock-previous: false",
         ]
@@ -267,7 +319,7 @@ def write_fll(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
     Raises
     ------
     FuzzySlideError
-        If a term or operator has no fuzzylite equivalent.
+        If something has no fuzzylite equivalent (see :func:`dumps_fll`).
     OSError
         If the folder does not exist or is not writable.
 

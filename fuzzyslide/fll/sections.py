@@ -13,7 +13,9 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple
 
+from ..defuzzify import DEFUZZIFIERS
 from ..errors import FuzzySlideError
+from ..integration import MAX_INTEGRATION_SAMPLES
 from ..membership import (
     Bell,
     Concave,
@@ -85,6 +87,8 @@ _DEFUZZIFIERS = {
     "LargestOfMaximum": "largest_of_maximum",
     "WeightedAverage": "weighted_average",
 }
+_FUZZYLITE_RESOLUTION = 1000
+"""fuzzylite's resolution of an integral defuzzifier whose ``defuzzifier:`` line gives none."""
 _SECTION_KEYS = {
     "Engine": ("description",),
     "InputVariable": ("description", "enabled", "range", "lock-range", "term"),
@@ -203,6 +207,23 @@ class _FllSection(NamedTuple):
     fields: _Fields
 
 
+class _BlockOperator(NamedTuple):
+    """An operator of a rule block: the block's label and the FLL name (``AlgebraicProduct``)."""
+
+    block: str
+    value: str
+
+
+class _Resolution(NamedTuple):
+    """An integral defuzzifier's resolution: the output, its ``defuzzifier:`` line and text, and
+    the number of samples (None where the file gives none: fuzzylite's default)."""
+
+    output: str
+    line: int
+    text: str
+    samples: int | None
+
+
 class _FllText(NamedTuple):
     """An FLL text split into sections, before any of them is interpreted."""
 
@@ -256,6 +277,8 @@ class _FllReader:
         self.rules: list[Rule] = []
         self.blocks: list[list[tuple[int, str]]] = []  # the rule lines of each rule block
         self.operators: dict[str, str] = {}
+        self.block_operators: dict[str, _BlockOperator] = {}  # by key: the FLL operator the first block set
+        self.resolutions: list[_Resolution] = []  # of the outputs whose defuzzifier integrates
         self.known_inputs: dict[str, tuple[str, ...] | None] = {}  # by name: term names, None if unknown (broken)
         self.known_outputs: dict[str, tuple[str, ...] | None] = {}
         self.variable_where: dict[str, str] = {}
@@ -280,7 +303,7 @@ class _FllReader:
         if enabled == "false":
             self.say(at, f"{kind} '{label}' is disabled; fuzzyslide imports enabled parts only")
         if kind == "RuleBlock":
-            self.block(fields)
+            self.block(section)
         else:
             self.variable(section)
 
@@ -298,7 +321,7 @@ class _FllReader:
             locked = _single(fields, "lock-range", "false")[1] == "true"
             options: dict[str, Any] = {"out_of_range": "clip" if locked else "none"}
         else:
-            options = self.output_options(fields)
+            options = self.output_options(label, fields)
         registry = self.known_inputs if kind == "InputVariable" else self.known_outputs
         self.variable_where.setdefault(label, f"line {start}")
         # its term names; None (unknown: the rules are not checked against them) if one is unreadable or none given
@@ -330,8 +353,11 @@ class _FllReader:
             self.say(at, f"{kind} '{label}': range: {universe_problem(low, high)}")
         return low, high
 
-    def output_options(self, fields: _Fields) -> dict[str, Any]:
-        """An output's ``default``, ``defuzzifier`` and ``aggregation`` as options (``lock-previous`` refused)."""
+    def output_options(self, label: str, fields: _Fields) -> dict[str, Any]:
+        """An output's ``default``, ``defuzzifier`` and ``aggregation`` as options (``lock-previous`` refused).
+
+        An integral defuzzifier's resolution is kept in :attr:`resolutions` (see :meth:`integration`).
+        """
         options: dict[str, Any] = {}
         at, previous = _single(fields, "lock-previous", "false")
         if previous == "true":
@@ -355,6 +381,8 @@ class _FllReader:
             self.say(defuzz_line, f"unknown defuzzifier '{defuzz_name}'; expected one of: {known}")
         else:
             options["defuzzifier"] = _DEFUZZIFIERS[defuzz_name]
+            if DEFUZZIFIERS[_DEFUZZIFIERS[defuzz_name]].integrates:
+                self.resolution(label, defuzz_line, defuzz)
         agg_line, aggregation = _single(fields, "aggregation", "Maximum")
         if aggregation not in _NORMS or not _operator_ok("aggregation", _NORMS[aggregation]):
             known = ", ".join(name for name, k in _NORMS.items() if _operator_ok("aggregation", k))
@@ -363,8 +391,53 @@ class _FllReader:
             options["aggregation"] = _NORMS[aggregation]
         return options
 
-    def block(self, fields: _Fields) -> None:
-        """A rule block's operators and activation; its rule lines are kept for when every variable is known."""
+    def resolution(self, output: str, line: int, text: str) -> None:
+        """An integral defuzzifier's ``Name [resolution]``: the resolution, a whole number of samples."""
+        words = text.split()
+        samples: int | None = None
+        if len(words) > 1:
+            digits = words[1]
+            count = int(digits) if len(words) == 2 and digits.isascii() and digits.isdigit() and len(digits) < 9 else 0
+            if not 1 <= count <= MAX_INTEGRATION_SAMPLES:
+                self.say(
+                    line,
+                    f"defuzzifier: expected '{words[0]} [resolution]', the resolution a whole number of "
+                    f"samples from 1 to {MAX_INTEGRATION_SAMPLES}, but found {text!r}",
+                )
+                return
+            samples = count
+        self.resolutions.append(_Resolution(output, line, text, samples))
+
+    def integration(self) -> str | None:
+        """The integration the outputs' resolutions ask for: ``midpoint:N`` (fuzzylite samples the
+        midpoints of N divisions of the range), or None (fuzzyslide's own) if no output gives one.
+
+        fuzzyslide has one integration per system: outputs whose resolutions differ are refused (an
+        integral defuzzifier without one has fuzzylite's default, 1000).
+        """
+        given = [r for r in self.resolutions if r.samples is not None]
+        if not given:
+            return None
+        first = given[0]
+        for other in self.resolutions:
+            samples = other.samples or _FUZZYLITE_RESOLUTION
+            if samples != first.samples:
+                what = f"{other.text!r}" if other.samples else f"{other.text!r} (fuzzylite's default, {samples})"
+                self.say(
+                    other.line,
+                    f"outputs with different defuzzifier resolutions are not supported: output '{other.output}' "
+                    f"(line {other.line}) has {what}, output '{first.output}' {first.text!r}",
+                )
+        return f"midpoint:{first.samples}"
+
+    def block(self, section: _FllSection) -> None:
+        """A rule block's operators and activation; its rule lines are kept for when every variable is known.
+
+        fuzzyslide has one set of operators per system: a block whose operator differs from the
+        one an earlier block set is refused (fuzzylite would apply each block's to its own rules).
+        """
+        _, label, start, fields = section
+        differ: list[tuple[str, str, _BlockOperator]] = []
         for key in ("conjunction", "disjunction", "implication"):
             at, value = _single(fields, key, "none")
             if value in ("", "none"):
@@ -374,8 +447,23 @@ class _FllReader:
             if mapped is None or not _operator_ok(family, mapped):
                 known = ", ".join(name for name, k in _NORMS.items() if _operator_ok(family, k))
                 self.say(at, f"{key}: unknown {family} '{value}'; expected one of: {known}")
+            elif key in self.block_operators and self.block_operators[key].value != value:
+                differ.append((key, value, self.block_operators[key]))
             else:
                 self.operators[key] = mapped
+                self.block_operators.setdefault(key, _BlockOperator(label, value))
+        if differ:
+            ours = " and ".join(f"{key} {value}" for key, value, _ in differ)
+            firsts = [first for _, _, first in differ]
+            if len({first.block for first in firsts}) == 1:
+                theirs = f"block '{firsts[0].block}' " + " and ".join(first.value for first in firsts)
+            else:
+                theirs = ", ".join(f"block '{first.block}' {first.value}" for first in firsts)
+            self.say(
+                start,
+                f"rule blocks with different operators are not supported: block '{label}' (line {start}) "
+                f"has {ours}, {theirs}",
+            )
         at, activation = _single(fields, "activation", "General")
         if activation.split()[:1] != ["General"]:
             self.say(at, f"activation: expected General, but found {activation!r}")
