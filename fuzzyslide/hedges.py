@@ -3,6 +3,12 @@
 Registered by key, as written in rule statements.  ``not`` is the complement.
 Definitions follow fuzzylite's (Zadeh's concentration and dilation, and the
 contrast operators for ``extremely`` and ``seldom``).
+
+``cubed`` (μ³) is Octave's ``extremely``: Octave's fuzzy-logic-toolkit raises the degree to
+a power for each hedge (somewhat μ^0.5, very μ², extremely μ³, very very μ⁴), so its
+``extremely`` is not fuzzylite's contrast intensifier; :func:`fuzzyslide.fis.loads_fis`
+reads an Octave file's ``extremely`` as ``cubed`` (and Octave's ``very very`` as
+``very very``: μ⁴ = (μ²)²).
 """
 
 from __future__ import annotations
@@ -40,6 +46,10 @@ def _seldom(x: FloatArray) -> FloatArray:
     return np.where(x <= 0.5, np.sqrt(0.5 * x), 1.0 - np.sqrt(0.5 * (1.0 - x)))
 
 
+def _cubed(x: FloatArray) -> FloatArray:
+    return x * x * x
+
+
 def _any(x: FloatArray) -> FloatArray:
     return np.ones_like(x)
 
@@ -51,6 +61,7 @@ HEDGES: dict[str, Hedge] = {
     "extremely": _extremely,
     "seldom": _seldom,
     "any": _any,
+    "cubed": _cubed,
 }
 """Hedges by key; each maps degrees to degrees element-wise."""
 

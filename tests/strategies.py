@@ -216,9 +216,16 @@ MATLAB_METHODS = {
     "disjunction": ("maximum", "probabilistic_sum"),
     "implication": ("minimum", "product"),
     "aggregation": ("maximum", "sum", "probabilistic_sum"),
-    "defuzzifier": ("centroid", "bisector", "mean_of_maximum", "smallest_of_maximum", "largest_of_maximum"),
+    "defuzzifier": (
+        "centroid",
+        "bisector",
+        "mean_of_maximum",
+        "smallest_magnitude_of_maximum",
+        "largest_magnitude_of_maximum",
+    ),
 }
-"""Each setting's values ``.fis`` writes (AndMethod min/prod, ..., DefuzzMethod centroid .. lom)."""
+"""Each setting's values ``.fis`` writes (AndMethod min/prod, ..., DefuzzMethod centroid .. lom: MATLAB's
+som and lom are by magnitude)."""
 
 
 def _fll_methods() -> dict[str, tuple[str, ...]]:
@@ -230,7 +237,8 @@ def _fll_methods() -> dict[str, tuple[str, ...]]:
         "disjunction": tuple(S_NORMS),
         "implication": tuple(IMPLICATIONS),
         "aggregation": tuple(AGGREGATIONS),
-        "defuzzifier": tuple(DEFUZZIFIERS),
+        # fuzzylite's SmallestOfMaximum and LargestOfMaximum are by value: .fll cannot hold MATLAB's.
+        "defuzzifier": tuple(k for k in DEFUZZIFIERS if "magnitude" not in k),
     }
 
 

@@ -276,11 +276,11 @@ def test_a_failed_command_leaves_the_old_output_untouched(tmp_path: Path) -> Non
     broken = _write(tmp_path, "broken.toml", "schema_version = 1\n[[inputs]\n")
     assert main(["convert", str(broken), str(target)]) == 2
     assert target.read_text() == "old content\n"
-    # Also when the failure happens while writing: a system MATLAB cannot express.
+    # Also when the failure happens while writing: a system MATLAB cannot express (its som is by magnitude).
     source = _write(
         tmp_path,
         "prod.toml",
-        SMALL.replace('name = "small"', 'name = "small"\n[operators]\nimplication = "einstein_product"'),
+        SMALL.replace('name = "small"', 'name = "small"\n[operators]\ndefuzzifier = "smallest_of_maximum"'),
     )
     assert main(["convert", str(source), str(target)]) == 2
     assert target.read_text() == "old content\n"

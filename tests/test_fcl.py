@@ -650,10 +650,7 @@ def test_save_load_any_format_through_fcl(tmp_path: Path, first: str) -> None:
     system = paper_system()
     through = load(save(load(save(system, tmp_path / f"a.{first}")), tmp_path / "b.fcl"))
     assert isinstance(through, MamdaniSystem)
-    if first == "fis":  # the clipped end terms are point lists now, which MATLAB's types cannot hold
-        with pytest.raises(FuzzySlideError, match="PiecewiseLinear has no MATLAB membership-function type"):
-            save(through, tmp_path / "c.fis")
-        return
+    # (From .fis the clipped end terms come back as point lists, which .fis writes as fuzzylite's discretemf.)
     back = load(save(through, tmp_path / f"c.{first}"))
     assert isinstance(back, MamdaniSystem)
     _agree(system, back, low=-1.0, high=1.0)

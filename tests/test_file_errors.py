@@ -490,19 +490,41 @@ def test_fis_count_slips_give_one_line_and_build_problems_one_line_each(
     ]
 
 
-@pytest.mark.parametrize("index", ["1.9", "-2.3", "1.05", "2.2"])
-def test_fis_rule_indices_with_decimals_are_refused_naming_the_hedge_encoding(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str], index: str
+def test_fis_rule_index_decimals_that_encode_no_hedge_are_refused_naming_the_encoding(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    text = TIPPER.read_text().replace("2 0, 2 (1) : 1", f"{index} 0, 2 (1) : 1")
+    text = TIPPER.read_text().replace("2 0, 2 (1) : 1", "1.9 0, 2 (1) : 1")
     path = _write(tmp_path, "hedge.fis", text)
     _fails(
         capsys,
         ["show", str(path)],
-        f"{path}: line {_line_of(text, f'{index} 0, 2')}: rule 2: input 1 ('service') index {index} is not an integer "
-        "(hedges encoded in the decimals",
-        "not supported yet",
+        f"{path}: line {_line_of(text, '1.9 0, 2')}: rule 2: input 1 ('service') index 1.9: the decimals .9 "
+        "encode no fuzzylite hedge (expected .05 somewhat, .2 very",
     )
+
+
+@pytest.mark.parametrize(
+    ("index", "condition"),
+    [("-2.3", "service is not extremely good"), ("1.05", "service is somewhat poor"), ("2.2", "service is very good")],
+)
+def test_fis_rule_index_decimals_read_as_the_hedges_they_encode(index: str, condition: str) -> None:
+    """The hedge in the decimals gives the system whose rule says it in words (parsed by the rule grammar)."""
+    from fuzzyslide import MamdaniSystem
+    from fuzzyslide.fis import loads_fis
+
+    plain = loads_fis(TIPPER.read_text())
+    hedged = loads_fis(TIPPER.read_text().replace("2 0, 2 (1) : 1", f"{index} 0, 2 (1) : 1"))
+    rules = [str(r) for r in plain.rules]
+    rules[1] = rules[1].replace("service is good", condition)
+    assert rules[1] != str(plain.rules[1])
+    words = MamdaniSystem(plain.inputs, plain.outputs, rules, **plain.settings)
+    points = {"service": np.linspace(0.0, 10.0, 41), "food": np.linspace(10.0, 0.0, 41)}
+    assert hedged.evaluate(points)["tip"].tolist() == words.evaluate(points)["tip"].tolist()
+
+
+def test_fis_rule_indices_that_are_integers_written_with_a_point_read_as_integers(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     integral = _write(tmp_path, "integral.fis", TIPPER.read_text().replace("2 0, 2 (1) : 1", "2.0 0, 2. (1) : 1"))
     assert main(["eval", str(integral), "--input", "service=2", "--input", "food=1"]) == 0  # 2.0 is the integer 2
     assert main(["eval", str(TIPPER), "--input", "service=2", "--input", "food=1"]) == 0

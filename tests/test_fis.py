@@ -8,6 +8,8 @@ decimal point), so the system read back evaluates bit for bit as the one written
 from __future__ import annotations
 
 import re
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -16,18 +18,22 @@ from hypothesis import strategies as st
 
 from fuzzyslide import InputVariable, MamdaniSystem, OutputVariable
 from fuzzyslide.errors import FuzzySlideError, RuleBaseError
-from fuzzyslide.fis import FIS_NAME_RULE, dumps_fis, loads_fis
+from fuzzyslide.fis import FIS_NAME_RULE, dumps_fis, loads_fis, read_fis
 from fuzzyslide.membership import (
     Bell,
+    Concave,
+    Cosine,
     DifferenceOfSigmoids,
     Gaussian,
     MembershipFunction,
+    PiecewiseLinear,
     PiShape,
     ProductOfSigmoids,
     Ramp,
     Rectangle,
     Sigmoid,
     Singleton,
+    Spike,
     SShape,
     Trapezoid,
     Triangle,
@@ -50,6 +56,10 @@ def _same_outputs(a: MamdaniSystem, b: MamdaniSystem) -> None:
 @given(matlab_systems())
 @pytest.mark.slow
 def test_write_read_gives_the_same_system(system: MamdaniSystem) -> None:
+    if system.settings["defuzzifier"] in ("smallest_of_maximum", "largest_of_maximum"):  # fuzzylite's, by value
+        with pytest.raises(FuzzySlideError, match=r"\(by value\) has no \.fis equivalent"):
+            dumps_fis(system)
+        return
     text = dumps_fis(system)
     back = loads_fis(text, integration="linspace:101")
     _same_outputs(system, back)
@@ -59,14 +69,13 @@ def test_write_read_gives_the_same_system(system: MamdaniSystem) -> None:
 
 def test_the_strategy_draws_every_shape_and_method() -> None:
     """The round trip covers the format: every MATLAB type and every method has a strategy."""
-    from fuzzyslide.fis.sections import _AGG, _AND, _DEFUZZ, _IMP, _OR, _READERS
+    from fuzzyslide.fis.tables import _AGG, _AND, _DEFUZZ, _IMP, _OR, _READERS
 
     read = {type(build([0.1, 0.5, 0.7, 0.9][:n])).__name__ for n, build in _READERS.values()}
     assert set(MATLAB_SHAPES) == read
     tables = {"conjunction": _AND, "disjunction": _OR, "implication": _IMP, "aggregation": _AGG, "defuzzifier": _DEFUZZ}
-    assert {role: set(values) for role, values in MATLAB_METHODS.items()} == {
-        role: set(table.values()) for role, table in tables.items()
-    }
+    drawn = {role: set(values) for role, values in MATLAB_METHODS.items()}
+    assert drawn == {role: set(table.values()) for role, table in tables.items()}
 
 
 @given(st.data())
@@ -111,22 +120,17 @@ def _system(**changes: object) -> MamdaniSystem:
     ("changes", "message"),
     [
         ({"name": "it's"}, f'cannot write .fis: the system name "it\'s" breaks the rule: {FIS_NAME_RULE}'),
-        ({"conjunction": "einstein_product"}, "conjunction 'einstein_product' has no MATLAB equivalent"),
-        ({"disjunction": "bounded_sum"}, "disjunction 'bounded_sum' has no MATLAB equivalent"),
-        ({"implication": "drastic_product"}, "implication 'drastic_product' has no MATLAB equivalent"),
-        ({"aggregation": "hamacher_sum"}, "aggregation 'hamacher_sum' has no MATLAB equivalent"),
-        ({"defuzzifier": "weighted_average"}, "defuzzifier 'weighted_average' has no MATLAB equivalent"),
+        (
+            {"defuzzifier": "weighted_average"},
+            "defuzzifier 'weighted_average' has no .fis name (MATLAB's or fuzzylite's)",
+        ),
         (
             {"outputs": {"a": Triangle(-1, -0.5, 0, height=0.5), "b": Triangle(0, 0.5, 1)}},
             "term 'a' of 'y': heights have no MATLAB equivalent",
         ),
         (
-            {"inputs": {"a": Rectangle(-1, 0), "b": Triangle(-1, 0, 1), "c": Triangle(0, 1, 2)}},
-            "Rectangle has no MATLAB membership-function type",
-        ),
-        (
             {"inputs": {"a": Singleton(0.0), "b": Triangle(-1, 0, 1), "c": Triangle(0, 1, 2)}},
-            "Singleton has no MATLAB membership-function type",
+            "Singleton has no .fis membership-function type (MATLAB's or fuzzylite's)",
         ),
         (
             {"rules": ["if not (x is a or x is b) then y is a"]},
@@ -137,12 +141,17 @@ def _system(**changes: object) -> MamdaniSystem:
             "rule 'if (x is a or x is b) and x is c then y is a': only flat and/or of propositions can be written",
         ),
         (
-            {"rules": ["if x is very a then y is a"]},
-            "rule 'if x is very a then y is a': hedges other than one 'not' cannot be written to .fis",
+            {"rules": ["if x is cubed a then y is a"]},
+            "rule 'if x is cubed a then y is a': the hedge 'cubed' cannot be written to .fis with hedges='fuzzylite' "
+            "(the decimals encode one of: somewhat, very, extremely, very very, seldom, any, after an optional 'not')",
         ),
         (
             {"rules": ["if x is not not a then y is a"]},
-            "rule 'if x is not not a then y is a': hedges other than one 'not' cannot be written to .fis",
+            "rule 'if x is not not a then y is a': the hedge 'not' cannot be written to .fis with hedges='fuzzylite'",
+        ),
+        (
+            {"rules": ["if x is very somewhat a then y is a"]},
+            "rule 'if x is very somewhat a then y is a': the hedges 'very somewhat' together cannot be written",
         ),
         (
             {"rules": ["if x is a and x is b then y is a"]},
@@ -276,7 +285,8 @@ def test_the_base_file_reads() -> None:
         (
             "AndMethod='min'",
             "AndMethod='einstein'",
-            "f.fis: line 7: AndMethod: expected one of min, prod, but found 'einstein'",
+            "f.fis: line 7: AndMethod: expected one of min, prod, bounded_difference, drastic_product, "
+            "einstein_product, hamacher_product, nilpotent_minimum, algebraic_product, but found 'einstein'",
         ),
         ("NumInputs=2\n", "", "f.fis: [System]: missing 'NumInputs' (the file has 2 [InputN] sections)"),
         (
@@ -381,6 +391,14 @@ def test_an_unknown_integration_is_refused_at_no_line() -> None:
         ("'linzmf',[0.2 0.8]", Ramp(0.8, 0.2)),  # falling from a to b
         ("'trimf',[0.1, 0.5, 0.9]", Triangle(0.1, 0.5, 0.9)),  # commas between the parameters
         ("'trimf',[ 0.1  0.5 ,0.9 ]", Triangle(0.1, 0.5, 0.9)),
+        ("'trimf',[0.1 0.5 0.9 0]", Triangle(0.1, 0.5, 0.9)),  # MATLAB's shower.fis pads a fourth 0
+        # fuzzylite's types, in the order of its FLL terms (tests/test_files.py checks those against pyfuzzylite)
+        ("'rampmf',[0.8 0.2]", Ramp(0.8, 0.2)),
+        ("'rectmf',[0.2 0.6]", Rectangle(0.2, 0.6)),
+        ("'spikemf',[0.5 0.3]", Spike(center=0.5, width=0.3)),
+        ("'cosinemf',[0.5 0.3]", Cosine(center=0.5, width=0.3)),
+        ("'concavemf',[0.4 0.8]", Concave(inflection=0.4, end=0.8)),
+        ("'discretemf',[0 0 0.5 1 1 0]", PiecewiseLinear(((0.0, 0.0), (0.5, 1.0), (1.0, 0.0)))),
     ],
 )
 def test_every_matlab_type_is_read_in_matlab_parameter_order(line: str, expected: MembershipFunction) -> None:
@@ -412,8 +430,14 @@ def test_matlab_and_octave_variations_are_read() -> None:
             ("min", "max", "min", "probor", "mom"),
             ("minimum", "maximum", "minimum", "probabilistic_sum", "mean_of_maximum"),
         ),
-        (("min", "max", "min", "max", "som"), ("minimum", "maximum", "minimum", "maximum", "smallest_of_maximum")),
-        (("min", "max", "min", "max", "lom"), ("minimum", "maximum", "minimum", "maximum", "largest_of_maximum")),
+        (  # MATLAB's som and lom: by magnitude
+            ("min", "max", "min", "max", "som"),
+            ("minimum", "maximum", "minimum", "maximum", "smallest_magnitude_of_maximum"),
+        ),
+        (
+            ("min", "max", "min", "max", "lom"),
+            ("minimum", "maximum", "minimum", "maximum", "largest_magnitude_of_maximum"),
+        ),
     ],
 )
 def test_every_matlab_method_is_read(methods: tuple[str, ...], expected: tuple[str, ...]) -> None:
@@ -443,3 +467,328 @@ def test_a_problem_found_when_building_a_variable_is_reported_at_no_line() -> No
     with pytest.raises(RuleBaseError) as caught:
         loads_fis(BASE.replace("MF1='lo':'trimf',[-1 0 1]", "MF1='':'trimf',[-1 0 1]", 1), source="f.fis")
     assert str(caught.value) == "f.fis: variable 'x': a term name must be a non-empty string, but got ''"
+
+
+# ---- issue 14: unknown keys refused, hedges in the decimals, comments, fuzzylite's norm names
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (
+            "AndMethod='min'",
+            "AndMetod='prod'",
+            "f.fis: line 7: unknown key 'AndMetod' in [System] (did you mean 'AndMethod'?); expected one of: Name, "
+            "Type, Version, NumInputs, NumOutputs, NumRules, AndMethod, OrMethod, ImpMethod, AggMethod, DefuzzMethod",
+        ),
+        (
+            "Range=[0 1]\nNumMFs=2\nMF1='lo'",
+            "Range=[0 1]\nNumMFs=2\nColour='red'\nMF1='lo'",
+            "f.fis: line 17: unknown key 'Colour' in [Input1]; expected one of: Name, Range, NumMFs, Enabled",
+        ),
+        ("Name='v'\n", "Name='v'\nEnabled=0\n", "f.fis: line 22: Enabled=0: disabled variables are not supported"),
+        (
+            "[Rules]",
+            "[Extra]\nMF1='lo':'trimf',[-1 0 1]\n[Rules]",
+            "f.fis: line 34: unknown section [Extra]; expected [System], [InputN], [OutputN] or [Rules]\n"
+            "f.fis: line 35: an MF line outside the [InputN] and [OutputN] sections (in [Extra])",
+        ),
+        (
+            "[System]\n",
+            "Name='early'\nMF1='lo':'trimf',[-1 0 1]\n[System]\n",
+            "f.fis: line 1: a 'Key=value' line before any section; expected [System] first\n"
+            "f.fis: line 2: an MF line outside the [InputN] and [OutputN] sections (before any section)",
+        ),
+        (
+            "2 -2, 2 (0.5) : 2",
+            "2 -2.9, 2 (0.5) : 2",
+            "f.fis: line 36: rule 2: input 2 ('v') index -2.9: the decimals .9 encode no fuzzylite hedge (expected "
+            ".05 somewhat, .2 very, .3 extremely, .4 very very, .01 seldom, .99 any)",
+        ),
+        (
+            "2 -2, 2 (0.5) : 2",
+            "2 -0.2, 2 (0.5) : 2",
+            "f.fis: line 36: rule 2: input 2 ('v') index -0.2: a hedge needs a term, but the index is 0",
+        ),
+        (
+            "2 -2, 2 (0.5) : 2",
+            "2 -3.2, 2 (0.5) : 2",
+            "f.fis: line 36: input 2 ('v') index -3 is out of range (it has 2 terms)",
+        ),
+        (
+            "2 -2, 2 (0.5) : 2",
+            "2 -2 1, 2 (0.5) : 2",
+            "f.fis: line 36: expected 2 input and 1 output indices, but found 3 and 1",
+        ),
+        (
+            "2 -2, 2 (0.5) : 2",
+            "2 -2, 2.2 (0.5) : 2",
+            "f.fis: line 36: rule 2: output 1 ('y') index 2.2: hedges on outputs (the decimals .2) are not supported",
+        ),
+        (
+            "OrMethod='max'",
+            "OrMethod='normalized_sum'",
+            "f.fis: line 8: OrMethod: 'normalized_sum' (fuzzylite's NormalizedSum) has no counterpart in fuzzyslide",
+        ),
+        (
+            "OrMethod='max'",
+            "OrMethod='sum'",
+            "f.fis: line 8: OrMethod: 'sum' (fuzzylite's UnboundedSum as a disjunction) has no counterpart in "
+            "fuzzyslide",
+        ),
+        (
+            "ImpMethod='min'",
+            "ImpMethod=''",
+            "f.fis: line 9: ImpMethod: expected one of min, prod, bounded_difference, drastic_product, "
+            "einstein_product, hamacher_product, nilpotent_minimum, algebraic_product, but found ''",
+        ),
+    ],
+)
+def test_the_reader_refuses_what_it_would_misread(old: str, new: str, message: str) -> None:
+    assert old in BASE
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fis(BASE.replace(old, new, 1), source="f.fis")
+    assert str(caught.value) == message
+
+
+def test_octave_has_no_seldom_nor_any() -> None:
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fis(BASE.replace("2 -2, 2 (0.5) : 2", "2 -2.01, 2 (0.5) : 2"), source="f.fis", hedges="octave")
+    assert str(caught.value) == (
+        "f.fis: line 36: rule 2: input 2 ('v') index -2.01: the decimals .01 encode no octave hedge "
+        "(expected .05 somewhat, .2 very, .3 cubed, .4 very very)"
+    )
+
+
+@pytest.mark.parametrize(
+    "call", [lambda: loads_fis(BASE, hedges="matlab"), lambda: dumps_fis(loads_fis(BASE), hedges="")]
+)
+def test_an_unknown_hedge_dialect_is_refused(call: object) -> None:
+    from fuzzyslide.errors import ParameterError
+
+    with pytest.raises(ParameterError, match=r"^hedges must be one of 'fuzzylite', 'octave', but got "):
+        call()  # type: ignore[operator]
+
+
+FUZZYLITE_MEANING = {"05": "somewhat", "2": "very", "3": "extremely", "4": "very very", "01": "seldom", "99": "any"}
+OCTAVE_POWERS = {"05": 0.5, "2": 2.0, "3": 3.0, "4": 4.0}
+
+
+@pytest.mark.parametrize("dialect", ["fuzzylite", "octave"])
+@pytest.mark.parametrize("negated", [False, True])
+def test_each_hedge_decimal_reads_as_its_dialect_means_and_writes_back(dialect: str, negated: bool) -> None:
+    """fuzzylite's meaning: the hedges of the rule text; Octave's: the power of the degree (closed form)."""
+    decimals = FUZZYLITE_MEANING if dialect == "fuzzylite" else OCTAVE_POWERS
+    x = np.linspace(0.0, 1.0, 11)
+    for digits in decimals:
+        index = f"{'-' if negated else ''}2.{digits}"
+        text = BASE.replace("2 -2, 2 (0.5) : 2", f"0 {index}, 2 (1) : 1")
+        system = loads_fis(text, hedges=dialect)
+        firing = system.inference({"x": x, "v": x}).firing[:, 1]  # v is hi: Triangle(0, 1, 2), so μ = v on [0, 1]
+        if dialect == "fuzzylite":
+            words = ("not " if negated else "") + FUZZYLITE_MEANING[digits]
+            expected = MamdaniSystem(system.inputs, system.outputs, [f"if v is {words} hi then y is hi"])
+            np.testing.assert_array_equal(firing, expected.inference({"x": x, "v": x}).firing[:, 0])
+        else:
+            powered = x ** OCTAVE_POWERS[digits]
+            np.testing.assert_allclose(firing, 1.0 - powered if negated else powered, rtol=0, atol=1e-15)
+        assert f"0 {index}, 2 (1) : 1" in dumps_fis(system, hedges=dialect)
+        assert dumps_fis(loads_fis(dumps_fis(system, hedges=dialect), hedges=dialect), hedges=dialect) == dumps_fis(
+            system, hedges=dialect
+        )
+
+
+def test_trailing_zeros_of_the_decimals_are_the_same_hedge() -> None:
+    plain = loads_fis(BASE.replace("2 -2, 2 (0.5) : 2", "2 -2.3, 2 (0.5) : 2"))
+    padded = loads_fis(BASE.replace("2 -2, 2 (0.5) : 2", "2.000 -2.300, 2.000 (0.500) : 2"))
+    assert [str(r) for r in plain.rules] == [str(r) for r in padded.rules]
+    assert str(plain.rules[1]) == "if x is hi or v is not extremely hi then y is hi with 0.5"
+
+
+def test_the_writer_refuses_fuzzylite_hedges_in_octave_files() -> None:
+    system = _system(rules=["if x is seldom a then y is a"])
+    assert "1.01, 1 (1) : 1" in dumps_fis(system)
+    with pytest.raises(FuzzySlideError, match=r"^rule 'if x is seldom a then y is a': the hedge 'seldom' cannot be "):
+        dumps_fis(system, hedges="octave")
+
+
+CONFORMANCE = Path(__file__).resolve().parents[2] / "shared" / "conformance" / "fuzzylite" / "examples" / "mamdani"
+"""fuzzylite's exports of the MATLAB and Octave examples: each system as .fis, .fll and its .fld table."""
+
+
+def _twins() -> list[Any]:
+    found = sorted(CONFORMANCE.glob("**/*.fis"))
+    if found:
+        return found
+    return [pytest.param(CONFORMANCE, marks=pytest.mark.skip(reason=f"no conformance examples at {CONFORMANCE}"))]
+
+
+@pytest.mark.parametrize("path", _twins(), ids=lambda p: p.name)
+def test_a_fuzzylite_export_reads_as_its_fll_twin(path: Path) -> None:
+    """Same rules, terms, effective settings and outputs (bit for bit) from the .fis as from the .fll
+    (whose agreement with pyfuzzylite and the .fld tables tests/test_files.py checks)."""
+    from fuzzyslide.fll import read_fll
+
+    try:
+        twin = read_fll(path.with_suffix(".fll"), integration="midpoint:1000")
+    except RuleBaseError as exc:  # (chained systems: an output in a condition)
+        pytest.skip(f"the .fll twin is not read: {exc}")
+    system = read_fis(path, integration="midpoint:1000")
+    assert [str(r) for r in system.rules] == [str(r) for r in twin.rules]
+    assert [v.terms for v in (*system.inputs, *system.outputs)] == [v.terms for v in (*twin.inputs, *twin.outputs)]
+    for ours, theirs in zip(system.outputs, twin.outputs, strict=True):
+        for role in ("aggregation", "defuzzifier"):
+            assert (getattr(ours, role) or system.settings[role]) == (getattr(theirs, role) or twin.settings[role])
+    data = np.genfromtxt(path.with_suffix(".fld"), names=True, dtype=float, deletechars="")
+    points = {name: data[name] for name in system.input_names}
+    for name, values in system.evaluate(points).items():
+        np.testing.assert_array_equal(values, twin.evaluate(points)[name])
+
+
+def test_investment_portfolio_reads_its_hedges_and_norms_as_its_fld_table_says() -> None:
+    """Octave's example as fuzzylite exported it: not extremely (-2.3) and the Einstein norms; its .fld
+    table (fuzzylite's own evaluation, 9 decimals) is the oracle."""
+    path = CONFORMANCE / "octave" / "investment_portfolio.fis"
+    if not path.exists():
+        pytest.skip(f"no conformance examples at {CONFORMANCE}")
+    system = read_fis(path, integration="midpoint:1000")
+    assert str(system.rules[2]).startswith("if Age is not extremely Old and RiskTolerance is not extremely Low")
+    data = np.genfromtxt(path.with_suffix(".fld"), names=True, dtype=float, deletechars="")
+    ours = system.evaluate({name: data[name] for name in system.input_names})["PercentageInStocks"]
+    assert np.max(np.abs(ours - data["PercentageInStocks"])) / 100.0 < 1e-5  # (midpoint:1000 vs fuzzylite's)
+
+
+@pytest.mark.parametrize("comment", ["# fuzzylite", "## Octave", "% MATLAB", "// fuzzylite", "   % indented"])
+def test_comment_and_blank_lines_are_skipped_anywhere(comment: str) -> None:
+    lines = BASE.splitlines()
+    commented = "\n".join(f"{comment}\n\n{line}" for line in lines) + f"\n{comment}\n"
+    system = loads_fis(commented)
+    assert [str(r) for r in system.rules] == [str(r) for r in loads_fis(BASE).rules]
+
+
+@pytest.mark.parametrize(
+    ("key", "name", "role", "expected"),
+    [
+        ("AndMethod", "einstein_product", "conjunction", "einstein_product"),
+        ("AndMethod", "hamacher_product", "conjunction", "hamacher_product"),
+        ("AndMethod", "drastic_product", "conjunction", "drastic_product"),
+        ("AndMethod", "nilpotent_minimum", "conjunction", "nilpotent_minimum"),
+        ("AndMethod", "bounded_difference", "conjunction", "bounded_difference"),
+        ("OrMethod", "einstein_sum", "disjunction", "einstein_sum"),
+        ("OrMethod", "hamacher_sum", "disjunction", "hamacher_sum"),
+        ("OrMethod", "drastic_sum", "disjunction", "drastic_sum"),
+        ("OrMethod", "nilpotent_maximum", "disjunction", "nilpotent_maximum"),
+        ("OrMethod", "bounded_sum", "disjunction", "bounded_sum"),
+        ("ImpMethod", "einstein_product", "implication", "einstein_product"),
+        ("AggMethod", "einstein_sum", "aggregation", "einstein_sum"),
+        ("AggMethod", "bounded_sum", "aggregation", "bounded_sum"),
+    ],
+)
+def test_fuzzylite_norm_names_are_read_and_written_back(key: str, name: str, role: str, expected: str) -> None:
+    default = {"AndMethod": "min", "OrMethod": "max", "ImpMethod": "min", "AggMethod": "max"}[key]
+    text = BASE.replace(f"{key}='{default}'", f"{key}='{name}'")
+    system = loads_fis(text, integration="midpoint:100")
+    assert system.settings[role] == expected
+    assert f"{key}='{name}'" in dumps_fis(system)
+
+
+def test_octave_norm_names_read_as_matlab_s_and_write_as_matlab_s() -> None:
+    text = BASE.replace("AndMethod='min'", "AndMethod='algebraic_product'").replace(
+        "OrMethod='max'", "OrMethod='algebraic_sum'"
+    )
+    system = loads_fis(text)
+    assert (system.settings["conjunction"], system.settings["disjunction"]) == ("product", "probabilistic_sum")
+    assert "AndMethod='prod'\nOrMethod='probor'" in dumps_fis(system)
+
+
+def test_empty_and_or_methods_read_as_the_defaults() -> None:
+    """fuzzylite writes AndMethod='' and OrMethod='' for a system without such rules."""
+    text = BASE.replace("AndMethod='min'", "AndMethod=''").replace("OrMethod='max'", "OrMethod=''")
+    system = loads_fis(text)
+    assert system.settings == loads_fis(BASE).settings
+
+
+@pytest.mark.parametrize(
+    "mf",
+    [
+        Rectangle(0.2, 0.6),
+        Spike(center=0.5, width=0.3),
+        Cosine(center=0.5, width=0.3),
+        Concave(inflection=0.4, end=0.8),
+        Concave(inflection=0.6, end=0.2),
+        PiecewiseLinear(((0.0, 0.0), (0.5, 1.0), (1.0, 0.0))),
+    ],
+    ids=lambda mf: type(mf).__name__,
+)
+def test_fuzzylite_types_are_written_and_read_back(mf: MembershipFunction) -> None:
+    system = _system(inputs={"a": mf, "b": Triangle(-1, 0, 1), "c": Triangle(0, 1, 2)})
+    text = dumps_fis(system)
+    assert loads_fis(text).inputs[0].terms[0] == ("a", mf)
+    assert dumps_fis(loads_fis(text)) == text
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("'trimf',[0.1 0.5 0.9 1]", "f.fis: line 17: trimf expects 3 parameters, but found 4: [0.1, 0.5, 0.9, 1.0]"),
+        ("'discretemf',[0 0 0.5]", "f.fis: line 17: discretemf expects pairs x y, but found 3 numbers"),
+        ("'spikemf',[0.5]", "f.fis: line 17: spikemf expects 2 parameters, but found 1: [0.5]"),
+    ],
+)
+def test_the_padding_and_the_fuzzylite_types_are_checked(line: str, message: str) -> None:
+    with pytest.raises(RuleBaseError) as caught:
+        loads_fis(BASE.replace("MF1='lo':'trimf',[-1 0 1]", f"MF1='lo':{line}", 1), source="f.fis")
+    assert str(caught.value) == message
+
+
+@pytest.mark.peer
+def test_fuzzylite_types_agree_with_pyfuzzylite() -> None:
+    from tests.peers import require_peer
+
+    fl = require_peer("fuzzylite")
+    x = np.linspace(-0.2, 1.2, 141)
+    cases = {
+        "'rampmf',[0.8 0.2]": fl.Ramp("t", 0.8, 0.2),
+        "'rectmf',[0.2 0.6]": fl.Rectangle("t", 0.2, 0.6),
+        "'spikemf',[0.5 0.3]": fl.Spike("t", 0.5, 0.3),
+        "'cosinemf',[0.5 0.3]": fl.Cosine("t", 0.5, 0.3),
+        "'concavemf',[0.4 0.8]": fl.Concave("t", 0.4, 0.8),
+        "'concavemf',[0.6 0.2]": fl.Concave("t", 0.6, 0.2),
+        "'discretemf',[0 0 0.5 1 1 0]": fl.Discrete("t", np.array([[0.0, 0.0], [0.5, 1.0], [1.0, 0.0]])),
+    }
+    for line, peer in cases.items():
+        mf = loads_fis(BASE.replace("MF1='lo':'trimf',[-1 0 1]", f"MF1='lo':{line}", 1)).inputs[0].terms[0][1]
+        theirs = np.asarray(peer.membership(x), dtype=float)
+        np.testing.assert_allclose(mf(x), theirs, rtol=0, atol=1e-12, err_msg=line)
+
+
+@pytest.mark.parametrize(
+    ("by_value", "written", "magnitude"),
+    [
+        ("smallest_of_maximum", "som", "smallest_magnitude_of_maximum"),
+        ("largest_of_maximum", "lom", "largest_magnitude_of_maximum"),
+    ],
+)
+def test_som_and_lom_are_matlab_s_by_magnitude(by_value: str, written: str, magnitude: str) -> None:
+    """Read as the magnitude defuzzifiers and written back as som/lom; the by-value ones are refused, named.
+    Closed form: y's maximum membership is on [-0.5, 0.5] (the plateau of the clipped 'mid'), where the
+    smallest magnitude is at 0 and the largest at ±0.5."""
+    terms = {"mid": Trapezoid(-1, -0.5, 0.5, 1)}
+    x = InputVariable("x", -1, 1, terms)
+    system = MamdaniSystem(
+        [x], [OutputVariable("y", -1, 1, terms)], ["if x is mid then y is mid"], defuzzifier=magnitude
+    )
+    text = dumps_fis(system)
+    assert f"DefuzzMethod='{written}'" in text
+    back = loads_fis(text)
+    assert back.settings["defuzzifier"] == magnitude
+    assert abs(float(back.evaluate({"x": 0.0})["y"])) == pytest.approx(0.0 if written == "som" else 0.5, abs=1e-15)
+    refused = MamdaniSystem(
+        [x], [OutputVariable("y", -1, 1, terms)], ["if x is mid then y is mid"], defuzzifier=by_value
+    )
+    with pytest.raises(FuzzySlideError) as caught:
+        dumps_fis(refused)
+    assert str(caught.value) == (
+        f"defuzzifier '{by_value}' (by value) has no .fis equivalent: "
+        f"MATLAB's {written} is by magnitude ('{magnitude}')"
+    )

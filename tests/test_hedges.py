@@ -5,7 +5,7 @@ Oracles: the closed forms of the module docstring (Zadeh's concentration ``very 
 complement ``not``); identities between them that do not use the implementation (``seldom`` undoes
 ``extremely``, ``very`` undoes ``somewhat``, the contrast operators are odd about ½); and, in the
 peers environment, pyfuzzylite's hedges.  (``extremely`` is not ``μ³``: fuzzylite's definition,
-followed here, is the contrast intensifier.)
+followed here, is the contrast intensifier; ``cubed``, μ³, is Octave's ``extremely``.)
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from fuzzyslide.hedges import HEDGES, register_hedge
 
 from .peers import require_peer
 
-BUILT_IN = ("not", "very", "somewhat", "extremely", "seldom", "any")
+BUILT_IN = ("not", "very", "somewhat", "extremely", "seldom", "any", "cubed")
 
 CLOSE = 1e-15
 """Round-off of one or two float operations on a degree in [0, 1] (a few ulps of 1)."""
@@ -51,6 +51,7 @@ CLOSED_FORMS = {
     "extremely": _extremely,
     "seldom": _seldom,
     "any": lambda mu: 1.0,
+    "cubed": lambda mu: mu**3,
 }
 
 
@@ -93,6 +94,7 @@ def test_the_hedges_invert_and_mirror_one_another(k: int) -> None:
         ("somewhat", False, False),  # dilation: above it
         ("extremely", True, False),  # contrast: away from 1/2 on both sides
         ("seldom", False, True),  # its inverse: towards 1/2
+        ("cubed", True, True),  # Octave's extremely: a stronger concentration
     ],
 )
 def test_the_modifiers_fix_zero_and_one_keep_order_and_move_the_documented_way(

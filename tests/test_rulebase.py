@@ -414,7 +414,8 @@ REFUSED = [
                 "outputs[0].defuzzifier",
                 (
                     "unknown defuzzifier 'middle'; expected one of: bisector, centroid, "
-                    "largest_of_maximum, mean_of_maximum, smallest_of_maximum, weighted_average"
+                    "largest_magnitude_of_maximum, largest_of_maximum, mean_of_maximum, "
+                    "smallest_magnitude_of_maximum, smallest_of_maximum, weighted_average"
                 ),
             ),
             (

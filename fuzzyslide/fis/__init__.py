@@ -6,6 +6,12 @@ orders (``gaussmf [sigma c]``, ``gbellmf [a b c]``, ``sigmf [a c]``, ...).  A ru
 ``1 -2, 3 (0.5) : 1`` gives one term index per input (0: not used, negative: NOT),
 one per output, the weight and the connection (1: and, 2: or).
 
+The dialects of fuzzylite and Octave are read too: comment lines (``%``, ``#``, ``##``, ``//``),
+fuzzylite's norm names (``einstein_product``, ...) and membership types (``rampmf``, ``spikemf``,
+``discretemf``, ...), and hedges in the decimals of a rule index (``-2.3``: not extremely term 2;
+``hedges="fuzzylite"`` or ``"octave"`` says whose hedges).  A key no dialect has is refused, as
+is whatever fuzzyslide has no counterpart for, naming it and its line.
+
 MATLAB evaluates with ``NumSamplePoints = 101``: import with
 ``integration="linspace:101"`` to reproduce ``evalfis``; the default is ``exact``.
 """
@@ -17,16 +23,21 @@ from pathlib import Path
 
 from .._io import atomic_write_text, read_input_text
 from ..engine import MamdaniSystem
-from ..errors import BuildError, FuzzySlideError, RuleBaseError
+from ..errors import BuildError, FuzzySlideError, ParameterError, RuleBaseError
 from ..membership import (
     Bell,
+    Concave,
+    Cosine,
     DifferenceOfSigmoids,
     Gaussian,
     MembershipFunction,
+    PiecewiseLinear,
     PiShape,
     ProductOfSigmoids,
     Ramp,
+    Rectangle,
     Sigmoid,
+    Spike,
     SShape,
     Trapezoid,
     Triangle,
@@ -35,21 +46,18 @@ from ..membership import (
 )
 from ..rules import Connective, Proposition, Rule, collapse_similar, locate_build_problems
 from ..variable import InputVariable, LinguisticVariable, OutputVariable
+from .sections import MAX_FIS_VARIABLES as MAX_FIS_VARIABLES
 from .sections import (
-    _AGG,
-    _AND,
-    _DEFUZZ,
-    _IMP,
-    _OR,
     _built,
     _FisReader,
     _line_order,
     _Problems,
     _scan_fis,
 )
-from .sections import MAX_FIS_VARIABLES as MAX_FIS_VARIABLES
+from .tables import _AGG, _AND, _BY_VALUE, _DEFUZZ, _EXTRA_METHODS, _IMP, _OR
+from .tables import HEDGE_DECIMALS as HEDGE_DECIMALS
 
-__all__ = ["read_fis", "write_fis"]
+__all__ = ["HEDGE_DECIMALS", "dumps_fis", "loads_fis", "read_fis", "write_fis"]
 
 
 # fuzzyslide class -> (MATLAB type, its parameters in MATLAB's order); Ramp is linsmf or linzmf by direction.
@@ -65,6 +73,11 @@ _WRITERS: tuple[tuple[type[MembershipFunction], str, tuple[str, ...]], ...] = (
     (SShape, "smf", ("start", "end")),
     (ZShape, "zmf", ("start", "end")),
     (PiShape, "pimf", ("left", "left_top", "right_top", "right")),
+    # fuzzylite's types (MATLAB has no counterpart), in the order its FIS importer reads:
+    (Rectangle, "rectmf", ("start", "end")),
+    (Spike, "spikemf", ("center", "width")),
+    (Cosine, "cosinemf", ("center", "width")),
+    (Concave, "concavemf", ("inflection", "end")),
 )
 
 
@@ -72,16 +85,25 @@ def _writer(mf: MembershipFunction) -> tuple[str, list[float]]:
     for cls, kind, order in _WRITERS:
         if isinstance(mf, cls):
             return kind, [getattr(mf, name) for name in order]
+    if isinstance(mf, PiecewiseLinear):
+        return "discretemf", [v for point in mf.points for v in point]
     if isinstance(mf, Ramp):
         return ("linsmf", [mf.start, mf.end]) if mf.start < mf.end else ("linzmf", [mf.end, mf.start])
-    raise FuzzySlideError(f"{type(mf).__name__} has no MATLAB membership-function type")
+    raise FuzzySlideError(f"{type(mf).__name__} has no .fis membership-function type (MATLAB's or fuzzylite's)")
 
 
 FIS_NAME_RULE = "a .fis name is written between single quotes: one printable line without a single quote (')"
 """The rule system, variable and term names follow to be written to ``.fis`` and read back the same."""
 
 
-def loads_fis(text: str, *, source: str = "<string>", integration: str | None = None) -> MamdaniSystem:
+def _check_dialect(hedges: str) -> None:
+    if hedges not in HEDGE_DECIMALS:
+        raise ParameterError(f"hedges must be one of {', '.join(map(repr, HEDGE_DECIMALS))}, but got {hedges!r}")
+
+
+def loads_fis(
+    text: str, *, source: str = "<string>", integration: str | None = None, hedges: str = "fuzzylite"
+) -> MamdaniSystem:
     """Read a Mamdani system from ``.fis`` text.
 
     Parameters
@@ -93,6 +115,13 @@ def loads_fis(text: str, *, source: str = "<string>", integration: str | None = 
     integration
         Override the integration scheme (default ``exact``; ``"linspace:101"``
         reproduces MATLAB's ``evalfis``).
+    hedges
+        Whose hedges a rule index's decimals encode (MATLAB writes none):
+        ``"fuzzylite"`` (the default: the files fuzzylite exports; ``.3`` is its contrast
+        intensifier ``extremely``, ``.01`` ``seldom``, ``.99`` ``any``) or ``"octave"``
+        (Octave's powers: ``.3`` is ``cubed``, μ³).  Both read ``.05`` somewhat, ``.2`` very and
+        ``.4`` very very; a negative index is ``not`` of the hedged term (see
+        :data:`~fuzzyslide.fis.HEDGE_DECIMALS`).
 
     Returns
     -------
@@ -102,8 +131,10 @@ def loads_fis(text: str, *, source: str = "<string>", integration: str | None = 
     Raises
     ------
     RuleBaseError
-        Naming the line of every problem (unknown types, wrong parameter counts,
-        rule indices out of range, ...).
+        Naming the line of every problem (unknown keys, types and methods, wrong parameter
+        counts, rule indices out of range, decimals that encode no hedge of the dialect, ...).
+    ParameterError
+        If ``hedges`` is not a dialect.
 
     Examples
     --------
@@ -133,12 +164,26 @@ def loads_fis(text: str, *, source: str = "<string>", integration: str | None = 
     ['if x is low then y is low', 'if x is high then y is high']
     >>> round(float(system.evaluate({"x": 0.0})["y"]), 12)
     0.333333333333
+
+    A hedge in the decimals (``-2.3``: not extremely ``high``), by fuzzylite's meaning or Octave's:
+
+    >>> text = "[System]\\nNumInputs=1\\nNumOutputs=1\\n[Input1]\\nName='x'\\nRange=[0 1]\\n"
+    >>> text += "MF1='high':'trimf',[0 1 2]\\n[Output1]\\nName='y'\\nRange=[0 1]\\n"
+    >>> text += "MF1='high':'trimf',[0 1 2]\\n[Rules]\\n-1.3, 1 (1) : 1\\n"
+    >>> [str(rule) for rule in loads_fis(text).rules]
+    ['if x is not extremely high then y is high']
+    >>> [str(rule) for rule in loads_fis(text, hedges="octave").rules]
+    ['if x is not cubed high then y is high']
     """
+    # (over 80 lines for its docstring only: the doctests of both hedge dialects; the code is 30 lines)
+    _check_dialect(hedges)
     problems: _Problems = []
     scanned = _scan_fis(text, problems)
     if "System" not in scanned.sections:
         raise RuleBaseError(source, [("", "missing [System] section")])
-    reader = _FisReader(scanned, problems)
+    reader = _FisReader(scanned, problems, hedges)
+    reader.check_keys()
+    reader.check_mf_lines()
     options = reader.options()
     inputs = reader.variables("Input", "NumInputs")
     outputs = reader.variables("Output", "NumOutputs")
@@ -164,7 +209,9 @@ def loads_fis(text: str, *, source: str = "<string>", integration: str | None = 
         raise RuleBaseError(source, [("", str(exc))]) from None
 
 
-def read_fis(path: str | os.PathLike[str], *, integration: str | None = None) -> MamdaniSystem:
+def read_fis(
+    path: str | os.PathLike[str], *, integration: str | None = None, hedges: str = "fuzzylite"
+) -> MamdaniSystem:
     """Read a MATLAB ``.fis`` file (see :func:`loads_fis`).
 
     Parameters
@@ -173,6 +220,9 @@ def read_fis(path: str | os.PathLike[str], *, integration: str | None = None) ->
         The file.
     integration
         Override the integration scheme (``"linspace:101"`` reproduces ``evalfis``).
+    hedges
+        ``"fuzzylite"`` (default) or ``"octave"``: whose hedges the decimals of a rule
+        index encode (see :func:`loads_fis`).
 
     Returns
     -------
@@ -182,6 +232,8 @@ def read_fis(path: str | os.PathLike[str], *, integration: str | None = None) ->
     ------
     RuleBaseError
         If the file is malformed, naming the line of every problem.
+    ParameterError
+        If ``hedges`` is not a dialect.
     OSError
         If it cannot be read.
 
@@ -194,20 +246,24 @@ def read_fis(path: str | os.PathLike[str], *, integration: str | None = None) ->
     >>> system.name, len(system.rules), round(float(system.evaluate({"s": -1.0, "ds": -1.0})["u"]), 12)
     ('hdfsmc-table1', 121, -0.933333333333)
     """
-    return loads_fis(read_input_text(path), source=str(path), integration=integration)
+    return loads_fis(read_input_text(path), source=str(path), integration=integration, hedges=hedges)
 
 
 def _number(value: float) -> str:
     return repr(float(value)) if not float(value).is_integer() else str(int(value))
 
 
-def dumps_fis(system: MamdaniSystem) -> str:
+def dumps_fis(system: MamdaniSystem, *, hedges: str = "fuzzylite") -> str:
     """The system as ``.fis`` text.
 
     Parameters
     ----------
     system
         The system to write.
+    hedges
+        ``"fuzzylite"`` (default) or ``"octave"``: whose hedges to encode in the decimals of
+        the rule indices (see :func:`loads_fis`); a hedge the dialect has no decimals for is
+        refused.
 
     Returns
     -------
@@ -217,8 +273,11 @@ def dumps_fis(system: MamdaniSystem) -> str:
     Raises
     ------
     FuzzySlideError
-        If it uses something MATLAB's format cannot express (other operators, hedges
-        other than ``not``, mixed and/or, compound negations, per-output settings).
+        If it uses something the format cannot express (operators without a MATLAB or
+        fuzzylite name, hedges the dialect cannot encode, mixed and/or, compound negations,
+        per-output settings).
+    ParameterError
+        If ``hedges`` is not a dialect.
 
     Examples
     --------
@@ -227,6 +286,7 @@ def dumps_fis(system: MamdaniSystem) -> str:
     >>> lines[:2], lines[-1]  # the last rule: s is PH (term 11) and ds is NH (term 1) -> u is ZE (term 6)
     (['[System]', "Name='hdfsmc-table1'"], '11 1, 6 (1) : 1')
     """
+    _check_dialect(hedges)
     _check_fis_names(system)
     lines = [
         "[System]",
@@ -243,7 +303,7 @@ def dumps_fis(system: MamdaniSystem) -> str:
         for k, v in enumerate(variables, start=1):
             lines += _variable_lines(f"{prefix}{k}", v)
     lines.append("[Rules]")
-    lines += [_rule_line(system, rule) for rule in system.rules]
+    lines += [_rule_line(system, rule, hedges) for rule in system.rules]
     return "\n".join(lines) + "\n"
 
 
@@ -273,9 +333,16 @@ def _fis_methods(system: MamdaniSystem) -> dict[str, str]:
         ("aggregation", "AggMethod", _AGG),
         ("defuzzifier", "DefuzzMethod", _DEFUZZ),
     ):
-        reverse = {v: k for k, v in table.items()}
+        reverse: dict[str, str] = {}
+        for name, method in {**table, **_EXTRA_METHODS[key]}.items():
+            reverse.setdefault(method, name)  # MATLAB's name first: prod, not algebraic_product
+        if settings[role] in _BY_VALUE:
+            raise FuzzySlideError(
+                f"defuzzifier '{settings[role]}' (by value) has no .fis equivalent: MATLAB's "
+                f"{reverse[_BY_VALUE[settings[role]]]} is by magnitude ('{_BY_VALUE[settings[role]]}')"
+            )
         if settings[role] not in reverse:
-            raise FuzzySlideError(f"{role} '{settings[role]}' has no MATLAB equivalent")
+            raise FuzzySlideError(f"{role} '{settings[role]}' has no .fis name (MATLAB's or fuzzylite's)")
         methods[key] = reverse[settings[role]]
     return methods
 
@@ -296,31 +363,43 @@ def _variable_lines(section: str, v: LinguisticVariable) -> list[str]:
     return [*lines, ""]
 
 
-def _rule_line(system: MamdaniSystem, rule: Rule) -> str:
+def _index_text(index: int, hedges: tuple[str, ...], rule: Rule, dialect: str) -> str:
+    """A term index with its hedges in the decimals (``-2.3``: not extremely term 2)."""
+    negated = hedges[:1] == ("not",)
+    decimals = {h: d for d, h in HEDGE_DECIMALS[dialect].items()}
+    rest = hedges[1:] if negated else hedges
+    if rest and rest not in decimals:
+        single = [h for h in rest if (h,) not in decimals]
+        named = f"the hedge '{single[0]}'" if single else f"the hedges '{' '.join(rest)}' together"
+        raise FuzzySlideError(
+            f"rule '{rule}': {named} cannot be written to .fis with hedges={dialect!r} "
+            f"(the decimals encode one of: {', '.join(' '.join(h) for h in decimals)}, after an optional 'not')"
+        )
+    return ("-" if negated else "") + str(index) + (f".{decimals[rest]}" if rest else "")
+
+
+def _rule_line(system: MamdaniSystem, rule: Rule, dialect: str) -> str:
     """The rule as a ``[Rules]`` line, or the error of a rule MATLAB cannot express."""
     a = rule.antecedent
     operands = [a] if isinstance(a, Proposition) else list(getattr(a, "operands", []))
     if not isinstance(a, Proposition | Connective) or not all(isinstance(o, Proposition) for o in operands):
         raise FuzzySlideError(f"rule '{rule}': only flat and/or of propositions can be written to .fis")
     connection = "2" if isinstance(a, Connective) and a.operator == "or" else "1"
-    ins = [0] * len(system.inputs)
+    ins = ["0"] * len(system.inputs)
     for p in operands:
         assert isinstance(p, Proposition)
-        if any(h != "not" for h in p.hedges) or len(p.hedges) > 1:
-            raise FuzzySlideError(f"rule '{rule}': hedges other than one 'not' cannot be written to .fis")
         k = system.input_names.index(p.variable)
-        if ins[k]:
+        if ins[k] != "0":
             raise FuzzySlideError(f"rule '{rule}': an input used twice cannot be written to .fis")
-        index = system.inputs[k].index(p.term) + 1
-        ins[k] = -index if p.hedges else index
+        ins[k] = _index_text(system.inputs[k].index(p.term) + 1, p.hedges, rule, dialect)
     outs = [0] * len(system.outputs)
     for c in rule.consequents:
         k = system.output_names.index(c.variable)
         outs[k] = system.outputs[k].index(c.term) + 1
-    return f"{' '.join(map(str, ins))}, {' '.join(map(str, outs))} ({_number(rule.weight)}) : {connection}"
+    return f"{' '.join(ins)}, {' '.join(map(str, outs))} ({_number(rule.weight)}) : {connection}"
 
 
-def write_fis(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
+def write_fis(system: MamdaniSystem, path: str | os.PathLike[str], *, hedges: str = "fuzzylite") -> Path:
     """Write a MATLAB ``.fis`` file atomically.
 
     Parameters
@@ -329,6 +408,9 @@ def write_fis(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
         The system to write (see :func:`dumps_fis` for what MATLAB cannot express).
     path
         The file to write.
+    hedges
+        ``"fuzzylite"`` (default) or ``"octave"``: whose hedges the decimals of the rule
+        indices encode (see :func:`dumps_fis`).
 
     Returns
     -------
@@ -339,6 +421,8 @@ def write_fis(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
     ------
     FuzzySlideError
         If the format cannot express the system.
+    ParameterError
+        If ``hedges`` is not a dialect.
     OSError
         If the folder does not exist or is not writable.
 
@@ -350,4 +434,4 @@ def write_fis(system: MamdaniSystem, path: str | os.PathLike[str]) -> Path:
     >>> path.read_text().splitlines()[:3]
     ['[System]', "Name='hdfsmc-table1'", "Type='mamdani'"]
     """
-    return atomic_write_text(path, dumps_fis(system))
+    return atomic_write_text(path, dumps_fis(system, hedges=hedges))

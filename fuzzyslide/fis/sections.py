@@ -4,69 +4,41 @@ The text is first sorted into sections (:class:`_FisText`: key lines, ``MFk`` li
 rule lines, each with its line number); a :class:`_FisReader` then interprets
 ``[System]`` (type, methods, counts), each ``[InputN]``/``[OutputN]`` section (name, range,
 terms: a :class:`_FisVariable`) and each rule line (its indices: a :class:`_RuleLine`),
-collecting every problem on the way, so that one error names them all.  The tables here
-map MATLAB's membership types (with their parameter orders) and method names onto
-fuzzyslide's; :mod:`fuzzyslide.fis` writes with the same tables.
+collecting every problem on the way, so that one error names them all.  What each name of
+the file means (membership types, methods, keys, hedge decimals) is in
+:mod:`fuzzyslide.fis.tables`; :mod:`fuzzyslide.fis` writes with the same tables.
 """
 
 from __future__ import annotations
 
+import difflib
 import math
 import re
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal, NamedTuple
 
 from ..errors import FuzzySlideError
-from ..membership import (
-    Bell,
-    DifferenceOfSigmoids,
-    Gaussian,
-    MembershipFunction,
-    PiShape,
-    ProductOfSigmoids,
-    Ramp,
-    Sigmoid,
-    SShape,
-    Trapezoid,
-    Triangle,
-    TwoSidedGaussian,
-    ZShape,
-)
+from ..membership import MembershipFunction
 from ..rules import Connective, Expression, Proposition, Rule, merge_repeated
 from ..variable import universe_problem
+from .tables import (
+    _AGG,
+    _AND,
+    _COMMENTS,
+    _DEFUZZ,
+    _EXTRA_METHODS,
+    _FUZZYLITE_READERS,
+    _IMP,
+    _NO_COUNTERPART,
+    _OR,
+    _READERS,
+    _SYSTEM_KEYS,
+    _VARIABLE_KEYS,
+    HEDGE_DECIMALS,
+    _discrete,
+)
 
 __all__ = ["MAX_FIS_VARIABLES"]
-
-# MATLAB type -> (parameter count, constructor from MATLAB's parameter order).
-_READERS: dict[str, tuple[int, Callable[[list[float]], MembershipFunction]]] = {
-    "trimf": (3, lambda p: Triangle(p[0], p[1], p[2])),
-    "trapmf": (4, lambda p: Trapezoid(p[0], p[1], p[2], p[3])),
-    "gaussmf": (2, lambda p: Gaussian(mean=p[1], sigma=p[0])),
-    "gauss2mf": (4, lambda p: TwoSidedGaussian(p[1], p[0], p[3], p[2])),
-    "gbellmf": (3, lambda p: Bell(center=p[2], width=p[0], slope=p[1])),
-    "sigmf": (2, lambda p: Sigmoid(inflection=p[1], slope=p[0])),
-    "dsigmf": (4, lambda p: DifferenceOfSigmoids(p[1], p[0], p[3], p[2])),
-    "psigmf": (4, lambda p: ProductOfSigmoids(p[1], p[0], p[3], p[2])),
-    "smf": (2, lambda p: SShape(p[0], p[1])),
-    "zmf": (2, lambda p: ZShape(p[0], p[1])),
-    "pimf": (4, lambda p: PiShape(p[0], p[1], p[2], p[3])),
-    "linsmf": (2, lambda p: Ramp(p[0], p[1])),
-    "linzmf": (2, lambda p: Ramp(p[1], p[0])),
-}
-
-
-_AND = {"min": "minimum", "prod": "product"}
-_OR = {"max": "maximum", "probor": "probabilistic_sum"}
-_IMP = {"min": "minimum", "prod": "product"}
-_AGG = {"max": "maximum", "sum": "sum", "probor": "probabilistic_sum"}
-_DEFUZZ = {
-    "centroid": "centroid",
-    "bisector": "bisector",
-    "mom": "mean_of_maximum",
-    "som": "smallest_of_maximum",
-    "lom": "largest_of_maximum",
-}
 
 MAX_FIS_VARIABLES = 1024
 """Largest ``NumInputs`` / ``NumOutputs`` accepted.  Each variable needs its own section, so a
@@ -120,8 +92,8 @@ class _Count(NamedTuple):
 class _RuleLine(NamedTuple):
     """A rule line's parts: a term index (or the problem with it) per variable, weight and connection."""
 
-    ins: list[int | str]
-    outs: list[int | str]
+    ins: list[_Index | str]
+    outs: list[_Index | str]
     weight: str
     connection: str
 
@@ -132,7 +104,7 @@ def _scan_fis(text: str, problems: _Problems) -> _FisText:
     current = ""
     for number, raw in enumerate(text.splitlines(), start=1):
         line = raw.strip()
-        if not line or line.startswith("%"):
+        if not line or line.startswith(_COMMENTS):
             continue
         if line.startswith("[") and line.endswith("]"):
             current = line[1:-1]
@@ -173,9 +145,10 @@ def _fis_term(number: int, text: str, position: int, problems: _Problems) -> tup
         problems.append(
             (f"line {number}", f"MF{index} is MF line {position} of its section; expected MF{position} here")
         )
-    if mf_type not in _READERS:
+    readers = {**_READERS, **_FUZZYLITE_READERS, "discretemf": (-1, _discrete)}
+    if mf_type not in readers:
         problems.append(
-            (f"line {number}", f"unknown membership type '{mf_type}'; expected one of: {', '.join(_READERS)}")
+            (f"line {number}", f"unknown membership type '{mf_type}'; expected one of: {', '.join(readers)}")
         )
         return term_name, None
     try:
@@ -183,8 +156,13 @@ def _fis_term(number: int, text: str, position: int, problems: _Problems) -> tup
     except ValueError:
         problems.append((f"line {number}", f"expected numbers in [{params_text}]"))
         return term_name, None
-    expected, build = _READERS[mf_type]
-    if len(params) != expected:
+    expected, build = readers[mf_type]
+    if mf_type == "trimf" and len(params) == 4 and params[3] == 0.0:  # MATLAB's own files pad [a b c 0]
+        params = params[:3]
+    if expected == -1 and len(params) % 2:
+        problems.append((f"line {number}", f"{mf_type} expects pairs x y, but found {len(params)} numbers"))
+        return term_name, None
+    if len(params) != expected and expected != -1:
         problems.append(
             (f"line {number}", f"{mf_type} expects {expected} parameters, but found {len(params)}: {params}")
         )
@@ -196,33 +174,46 @@ def _fis_term(number: int, text: str, position: int, problems: _Problems) -> tup
         return term_name, None
 
 
-def _rule_index(text: str, rule: int, role: str, k: int, variables: _Variables) -> int | str:
-    """The term index ``text`` of a rule line, or the problem with it (a message)."""
-    try:
-        return int(text)
-    except ValueError:
-        pass
+class _Index(NamedTuple):
+    """A rule line's index of one variable: the term (1-based, 0: not used) and its hedges."""
+
+    term: int
+    hedges: tuple[str, ...] = ()
+
+
+_INDEX = re.compile(r"^(-?)(\d*)(?:\.(\d*))?$")
+
+
+def _rule_index(text: str, rule: int, role: str, k: int, variables: _Variables, dialect: str) -> _Index | str:
+    """The term index ``text`` of a rule line (its hedges in the decimals), or the problem with it."""
     variable = variables[k] if k < len(variables) else None
-    named = f"{role} {k + 1}" + (f" ('{variable.name}')" if variable is not None else "")
-    try:
-        value = float(text)
-    except ValueError:  # "1.2.3", "-", "." (the line's pattern allows digits, points and minus signs only)
-        return f"rule {rule}: {named} index {text!r} is not a number"
-    if value.is_integer():  # "2.0", "-1.": the integer written with a decimal point
-        return int(value)
-    if not math.isfinite(value):
-        return f"rule {rule}: {named} index {text} is not a term index"
-    return (
-        f"rule {rule}: {named} index {text} is not an integer "
-        "(hedges encoded in the decimals, as fuzzylite and Octave write them, are not supported yet)"
-    )
+    named = f"rule {rule}: {role} {k + 1}" + (f" ('{variable.name}')" if variable is not None else "")
+    match = _INDEX.match(text)
+    if match is None or not any(c.isdigit() for c in text):  # "1.2.3", "-", "." (digits, points, minus only)
+        return f"{named} index {text!r} is not a number"
+    if not math.isfinite(float(text)):
+        return f"{named} index {text} is not a term index"
+    sign, whole, decimals = match.groups()
+    term, decimals = int(whole or "0"), (decimals or "").rstrip("0")
+    if not decimals:  # "2", "2.0", "-1.": the integer (written with a decimal point)
+        return _Index(-term if sign else term)
+    table = HEDGE_DECIMALS[dialect]
+    if role == "output":
+        return f"{named} index {text}: hedges on outputs (the decimals .{decimals}) are not supported"
+    if decimals not in table:
+        known = ", ".join(f".{d} {' '.join(h)}" for d, h in table.items())
+        return f"{named} index {text}: the decimals .{decimals} encode no {dialect} hedge (expected {known})"
+    if term == 0:
+        return f"{named} index {text}: a hedge needs a term, but the index is 0"
+    return _Index(-term if sign else term, ("not",) * bool(sign) + table[decimals])
 
 
 class _FisReader:
     """Interprets a scanned ``.fis`` text section by section, collecting every problem with its line."""
 
-    def __init__(self, scanned: _FisText, problems: _Problems) -> None:
+    def __init__(self, scanned: _FisText, problems: _Problems, dialect: str = "fuzzylite") -> None:
         self.scanned, self.sections, self.problems = scanned, scanned.sections, problems
+        self.dialect = dialect  # whose hedges a rule index's decimals encode: a key of HEDGE_DECIMALS
         self.counts_known = True  # False: a count is unusable, so rule lines cannot be checked against it
         self.variable_where: dict[str, str] = {}
         self.rule_where: list[str] = []
@@ -240,6 +231,38 @@ class _FisReader:
                 return 0, ""
             return 0, default
         return entry[0], _unquote(entry[1])
+
+    def check_keys(self) -> None:
+        """Refuse keys no reader of the format knows (a misspelt one would be read as its default)."""
+        for section, entries in self.sections.items():
+            if section == "System":
+                known = _SYSTEM_KEYS
+            elif re.fullmatch(r"(Input|Output)\d+", section):
+                known = _VARIABLE_KEYS
+            elif section:
+                if section != "Rules":  # (whose lines are all rule lines)
+                    expected = "expected [System], [InputN], [OutputN] or [Rules]"
+                    self.problems.append((self.header(section), f"unknown section [{section}]; {expected}"))
+                continue
+            else:
+                for number, _ in entries.values():
+                    self.say(number, "a 'Key=value' line before any section; expected [System] first")
+                continue
+            for key, (number, value) in entries.items():
+                if key not in known:
+                    close = difflib.get_close_matches(key, known, n=1)
+                    hint = f" (did you mean '{close[0]}'?)" if close else ""
+                    self.say(number, f"unknown key '{key}' in [{section}]{hint}; expected one of: {', '.join(known)}")
+                elif key == "Enabled" and _unquote(value) != "1":  # fuzzylite 5 writes Enabled=1
+                    self.say(number, f"Enabled={value}: disabled variables are not supported")
+
+    def check_mf_lines(self) -> None:
+        """Refuse MF lines outside the variable sections (they would be dropped)."""
+        for section, lines in self.scanned.mfs.items():
+            if not re.fullmatch(r"(Input|Output)\d+", section):
+                for number, _ in lines:
+                    where = f"in [{section}]" if section else "before any section"
+                    self.say(number, f"an MF line outside the [InputN] and [OutputN] sections ({where})")
 
     def header(self, section: str) -> str:
         headers = self.scanned.headers
@@ -259,10 +282,15 @@ class _FisReader:
             ("DefuzzMethod", _DEFUZZ, "defuzzifier"),
         ):
             at, value = self.field("System", key, next(iter(table)))
-            if value not in table:
-                self.say(at, f"{key}: expected one of {', '.join(table)}, but found '{value}'")
+            names = {**table, **_EXTRA_METHODS[key]}
+            if value == "" and key in ("AndMethod", "OrMethod"):  # fuzzylite's, when no rule uses the method
+                value = next(iter(table))
+            if value in names:
+                options[target] = names[value]
+            elif value in _NO_COUNTERPART:
+                self.say(at, f"{key}: '{value}' ({_NO_COUNTERPART[value]}) has no counterpart in fuzzyslide")
             else:
-                options[target] = table[value]
+                self.say(at, f"{key}: expected one of {', '.join(names)}, but found '{value}'")
         return options
 
     def count(self, prefix: str, count_key: str) -> _Count | None:
@@ -405,8 +433,8 @@ class _FisReader:
             self.say(number, f"expected 'i1 i2 ..., o1 ... (weight) : connection', but found {line!r}")
             return None
         left, right, weight_text, connection = match.groups()
-        ins = [_rule_index(v, ordinal, "input", k, inputs) for k, v in enumerate(left.split())]
-        outs = [_rule_index(v, ordinal, "output", k, outputs) for k, v in enumerate(right.split())]
+        ins = [_rule_index(v, ordinal, "input", k, inputs, self.dialect) for k, v in enumerate(left.split())]
+        outs = [_rule_index(v, ordinal, "output", k, outputs, self.dialect) for k, v in enumerate(right.split())]
         n_in, n_out = len(inputs), len(outputs)
         if len(ins) != n_in or len(outs) != n_out:
             self.say(number, f"expected {n_in} input and {n_out} output indices, but found {len(ins)} and {len(outs)}")
@@ -425,25 +453,26 @@ class _FisReader:
         consequents = []
         for k, index in enumerate(ins):
             variable = inputs[k]
-            if isinstance(index, str) or variable is None or not index or not variable.terms:  # (reported)
+            if isinstance(index, str) or variable is None or not index.term or not variable.terms:  # (reported)
                 continue
-            if abs(index) > len(variable.terms):
+            if abs(index.term) > len(variable.terms):
                 has = f"(it has {len(variable.terms)} terms)"
-                self.say(number, f"input {k + 1} ('{variable.name}') index {index} is out of range {has}")
+                self.say(number, f"input {k + 1} ('{variable.name}') index {index.term} is out of range {has}")
                 bad = True
             else:
-                label = variable.terms[abs(index) - 1][0]
-                propositions.append(Proposition(variable.name, label, ("not",) if index < 0 else ()))
+                label = variable.terms[abs(index.term) - 1][0]
+                hedges = index.hedges or (("not",) if index.term < 0 else ())
+                propositions.append(Proposition(variable.name, label, hedges))
         for k, index in enumerate(outs):
             variable = outputs[k]
-            if isinstance(index, str) or variable is None or not index or not variable.terms:  # (reported)
+            if isinstance(index, str) or variable is None or not index.term or not variable.terms:  # (reported)
                 continue
-            if abs(index) > len(variable.terms) or index < 0:
+            if abs(index.term) > len(variable.terms) or index.term < 0:
                 expected = f"(expected 0..{len(variable.terms)}; negated outputs are not supported)"
-                self.say(number, f"output {k + 1} ('{variable.name}') index {index} is out of range {expected}")
+                self.say(number, f"output {k + 1} ('{variable.name}') index {index.term} is out of range {expected}")
                 bad = True
             else:
-                consequents.append(Proposition(variable.name, variable.terms[index - 1][0]))
+                consequents.append(Proposition(variable.name, variable.terms[index.term - 1][0]))
         if connection not in ("1", "2"):
             self.say(number, f"connection must be 1 (and) or 2 (or), but found {connection}")
             bad = True
