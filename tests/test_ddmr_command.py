@@ -11,13 +11,15 @@ from fuzzyslide.cli import main
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_cli_tuning_choices_are_the_registered_presets() -> None:
+def test_cli_tuning_names_the_registered_presets() -> None:
     from fuzzyslide.cli import build_parser
+    from fuzzyslide.ddmr.command import PRESET_NAMES
     from fuzzyslide.ddmr.scenarios import TUNINGS
 
+    assert tuple(TUNINGS) == PRESET_NAMES
     ddmr = build_parser()._subparsers._group_actions[0].choices["ddmr"]  # type: ignore[union-attr]
     (action,) = [a for a in ddmr._actions if a.dest == "tuning"]
-    assert tuple(action.choices) == tuple(TUNINGS)
+    assert action.metavar == "paper|smooth|FILE"
 
 
 @pytest.mark.slow

@@ -15,7 +15,7 @@ from ..cli.arguments import NO_VERIFY_HELP, load_map, load_rule_base, number_typ
 from ..cli.registry import EXIT_OK, register_command
 from ..errors import ParameterError
 
-__all__ = ["MAX_ROBOT_SAMPLES", "MAX_SAMPLES", "MAX_SUBSTEPS"]
+__all__ = ["MAX_ROBOT_SAMPLES", "MAX_SAMPLES", "MAX_SUBSTEPS", "PRESET_NAMES"]
 
 MAX_SAMPLES = 10_000_000
 """Controller samples in one ddmr run (duration / ts): the logs of 1e7 samples take about 1 GB."""
@@ -28,11 +28,19 @@ _positive_seconds = number_type(float, low=0.0, low_inclusive=False)
 _substeps = number_type(int, low=1, low_inclusive=True, high=MAX_SUBSTEPS)
 _robots = number_type(int, low=1, low_inclusive=True)
 _seed = number_type(int, low=0, low_inclusive=True)
+_weight = number_type(float, low=0.0, low_inclusive=True)
+
+
+PRESET_NAMES = ("paper", "smooth")
+"""The presets ``--tuning`` names (= :data:`~fuzzyslide.ddmr.scenarios.TUNINGS`, which a test checks: the
+parser is built without importing the simulation); any other value is a preset file, checked when read."""
 
 
 def _add_arguments(ddmr: argparse.ArgumentParser) -> None:
     ddmr.add_argument(
-        "--scenario", default="nominal", choices=("nominal", "uncertain", "saturated", "disturbed", "all")
+        "--scenario",
+        choices=("nominal", "uncertain", "saturated", "disturbed", "all"),
+        help="default: nominal (with --tune: all)",
     )
     ddmr.add_argument(
         "--mode",
@@ -56,8 +64,22 @@ def _add_arguments(ddmr: argparse.ArgumentParser) -> None:
     ddmr.add_argument(
         "--tuning",
         default="paper",
-        choices=("paper", "smooth"),  # = scenarios.TUNINGS (a test checks), not imported when the parser is built
-        help="gain preset: the paper's Table 5 (default), or 'smooth', which removes the chattering",
+        metavar="|".join((*PRESET_NAMES, "FILE")),
+        help="gain preset: the paper's Table 5 (default), 'smooth', which removes the chattering, "
+        "or a preset file written by --tune",
+    )
+    ddmr.add_argument(
+        "--tune",
+        action="store_true",
+        help="tune the gains (differential evolution, one batch run per scenario and generation): "
+        "writes tuned-preset.json and tuning.csv",
+    )
+    ddmr.add_argument("--budget", type=_robots, default=10, metavar="N", help="--tune: generations, default 10")
+    ddmr.add_argument(
+        "--popsize", type=_robots, default=6, metavar="M", help="--tune: M candidates per tuned gain, default 6"
+    )
+    ddmr.add_argument(
+        "--weight", type=_weight, default=1.0, metavar="λ", help="--tune: weight of the torque variation, default 1"
     )
     ddmr.add_argument("--monte-carlo", type=_robots, metavar="N", help="simulate N (>= 1) perturbed robots together")
     ddmr.add_argument(
@@ -103,8 +125,36 @@ def _options(args: argparse.Namespace, fuzzy_map: Any, mode: Literal["inference"
         "sample_time": args.ts,
         "substeps": args.substeps,
         "duration": args.duration,
-        "tuning": args.tuning,
+        "tuning": _tuning(args.tuning),
     }
+
+
+def _tuning(value: str) -> Any:
+    """``--tuning``: a preset name, or the preset of a file (:func:`~fuzzyslide.ddmr.tuning.read_preset`)."""
+    import os
+
+    from .scenarios import TUNINGS
+
+    if value in TUNINGS:
+        return value
+    if not os.path.exists(value):
+        raise ParameterError(
+            f"--tuning: expected {', '.join(TUNINGS)} or a preset file, but found {value!r} (no such file)"
+        )
+    from .tuning import read_preset
+
+    return read_preset(value)
+
+
+def _map(args: argparse.Namespace) -> tuple[Any, Literal["inference", "lookup"]]:
+    """The fuzzy map of the command line (None: the paper's) and the mode."""
+    mode: Literal["inference", "lookup"] = "inference" if args.mode == "inference" else "lookup"
+    fuzzy_map = None
+    if args.lookup:
+        fuzzy_map, mode = load_map(args.lookup, verify=not args.no_verify), "lookup"
+    elif args.rulebase:
+        fuzzy_map = load_rule_base(args.rulebase)
+    return fuzzy_map, mode
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -112,14 +162,12 @@ def _run(args: argparse.Namespace) -> int:
     from .report import format_table, write_outputs
     from .scenarios import SCENARIOS, run_scenario
 
+    args.scenario = args.scenario or ("all" if args.tune else "nominal")
     _check_horizon(args)
+    if args.tune:
+        return _tune(args)
     names = list(SCENARIOS) if args.scenario == "all" else [args.scenario]
-    mode: Literal["inference", "lookup"] = "inference" if args.mode == "inference" else "lookup"
-    fuzzy_map = None
-    if args.lookup:
-        fuzzy_map, mode = load_map(args.lookup, verify=not args.no_verify), "lookup"
-    elif args.rulebase:
-        fuzzy_map = load_rule_base(args.rulebase)
+    fuzzy_map, mode = _map(args)
     if args.monte_carlo:
         return _monte_carlo(args, fuzzy_map, mode)
     if args.compare:
@@ -133,6 +181,79 @@ def _run(args: argparse.Namespace) -> int:
     for path in write_outputs(results, args.out, RobotParameters()):
         print(f"wrote {path}")
     return EXIT_OK
+
+
+def _tune(args: argparse.Namespace) -> int:
+    """--tune: tune the gains on the chosen scenarios, write the preset and the cost table."""
+    from pathlib import Path
+
+    from ..tune import tune_controller
+    from .scenarios import SCENARIOS
+    from .tuning import TUNED_BOUNDS, BatchCost, preset_from_parameters, reference_metrics, smooth_parameters
+
+    if args.monte_carlo or args.compare:
+        raise ParameterError("--tune runs alone: not with --monte-carlo or --compare")
+    names = list(SCENARIOS) if args.scenario == "all" else [args.scenario]
+    fuzzy_map, mode = _map(args)
+    options = {k: v for k, v in _options(args, fuzzy_map, mode).items() if k not in ("tuning", "duration")}
+    print(f"smooth reference: {', '.join(names)} ({args.duration:g} s)", file=sys.stderr)
+    reference = reference_metrics(names, duration=args.duration, options=options)
+    cost = BatchCost(reference, weight=args.weight, duration=args.duration, options=options)
+
+    def progress(generation: int, best: float) -> None:
+        print(f"generation {generation}/{args.budget}: best cost {best:.6g} ({cost.runs} batch runs)", file=sys.stderr)
+
+    result = tune_controller(
+        cost,
+        TUNED_BOUNDS,
+        seed=args.seed,
+        maxiter=args.budget,
+        popsize=args.popsize,
+        x0=smooth_parameters(),
+        progress=progress,
+    )
+    preset = preset_from_parameters(result.parameters)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for path in _write_tuning(out, preset, result, reference, args, options):
+        print(f"wrote {path}")
+    return EXIT_OK
+
+
+def _write_tuning(
+    out: Any, preset: dict[str, Any], result: Any, reference: Any, args: argparse.Namespace, options: Any
+) -> list[Any]:
+    """The cost table of paper, smooth and the tuned preset (printed, tuning.csv) and tuned-preset.json."""
+    from .._io import atomic_write_text
+    from .tuning import preset_costs, write_preset
+
+    table = {
+        label: preset_costs(tuning, reference, weight=args.weight, duration=args.duration, options=options)
+        for label, tuning in (("paper", "paper"), ("smooth", "smooth"), ("tuned", preset))
+    }
+    names = list(reference)
+    rows = [["preset", *names, "total"]]
+    rows += [[label, *(repr(costs[n]) for n in names), repr(sum(costs.values()))] for label, costs in table.items()]
+    print(f"cost per scenario (RMS position error / smooth's + {args.weight:g} x torque variation / smooth's):")
+    print("".join(cell.rjust(11) for cell in rows[0]))
+    for row in rows[1:]:
+        print(row[0].rjust(11) + "".join(f"{float(cell):11.4f}" for cell in row[1:]))
+    settings = {
+        **{k: v for k, v in result.settings.items() if k != "bounds"},
+        "bounds": {k: list(v) for k, v in result.settings["bounds"].items()},
+        "weight": args.weight,
+        "duration": args.duration,
+        "scenarios": names,
+        "history": list(result.history),
+        "optimizer_cost": result.cost,
+        "evaluations": result.evaluations,
+    }
+    record = {"total": sum(table["tuned"].values()), "scenarios": table["tuned"], "smooth": table["smooth"]}
+    csv = "".join(",".join(row) + "\n" for row in rows)
+    return [
+        write_preset(out / "tuned-preset.json", preset, cost=record, settings=settings, seed=args.seed),
+        atomic_write_text(out / "tuning.csv", csv),
+    ]
 
 
 def _compare_controllers(

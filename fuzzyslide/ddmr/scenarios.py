@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import KW_ONLY, dataclass, field
 from typing import Any, Literal
 
@@ -220,7 +220,12 @@ class ScenarioConfig:
     npc_law
         The position controller's ω law (see :func:`~fuzzyslide.ddmr.npc.velocity_commands`).
     tuning
-        A preset of :data:`TUNINGS`: ``"paper"`` (Table 5) or ``"smooth"``.
+        A preset of :data:`TUNINGS`: ``"paper"`` (Table 5) or ``"smooth"``; or a preset of one's
+        own, a mapping with the keys of :data:`TUNINGS`' values (a tuned one:
+        :func:`~fuzzyslide.ddmr.tuning.read_preset`), plus an optional ``name`` (for the
+        ``map`` description).  With N robots, ``gs``, ``gds``, ``gu`` (per channel) and
+        ``time_constant`` may be arrays of shape (N,): one value per robot (with
+        ``derivative="filtered"``), so that one batch run evaluates N presets.
     controller
         The lower level: ``"hdfsmc"`` (the paper's), ``"pi"`` or ``"smc"`` (the baselines
         of :mod:`~fuzzyslide.ddmr.baselines`).
@@ -262,7 +267,7 @@ class ScenarioConfig:
     mapping: Literal["sign", "decoupled", "literal"] | None = None
     g2_form: Literal["matrix", "elementwise"] = "matrix"
     npc_law: Literal["printed", "kanayama"] = "printed"
-    tuning: str = "paper"
+    tuning: str | Mapping[str, Any] = "paper"
     controller: Literal["hdfsmc", "pi", "smc"] = "hdfsmc"
     sample_time: float = 1e-3
     substeps: int = 10
@@ -294,7 +299,7 @@ def run_scenario(
     mapping: Literal["sign", "decoupled", "literal"] | None = None,
     g2_form: Literal["matrix", "elementwise"] = "matrix",
     npc_law: Literal["printed", "kanayama"] = "printed",
-    tuning: str = "paper",
+    tuning: str | Mapping[str, Any] = "paper",
     controller: Literal["hdfsmc", "pi", "smc"] = "hdfsmc",
     sample_time: float = 1e-3,
     substeps: int = 10,
@@ -322,7 +327,12 @@ def run_scenario(
     npc_law
         The position controller's ω law (see :func:`~fuzzyslide.ddmr.npc.velocity_commands`).
     tuning
-        A preset of :data:`TUNINGS`: ``"paper"`` (Table 5) or ``"smooth"``.
+        A preset of :data:`TUNINGS`: ``"paper"`` (Table 5) or ``"smooth"``; or a preset of one's
+        own, a mapping with the keys of :data:`TUNINGS`' values (a tuned one:
+        :func:`~fuzzyslide.ddmr.tuning.read_preset`), plus an optional ``name`` (for the
+        ``map`` description).  With N robots, ``gs``, ``gds``, ``gu`` (per channel) and
+        ``time_constant`` may be arrays of shape (N,): one value per robot (with
+        ``derivative="filtered"``), so that one batch run evaluates N presets.
     controller
         The lower level: ``"hdfsmc"`` (the paper's), ``"pi"`` or ``"smc"`` (the baselines
         of :mod:`~fuzzyslide.ddmr.baselines`).
@@ -465,28 +475,31 @@ def _lower_level(config: ScenarioConfig, nominal: RobotParameters, size: int | N
     if fuzzy_map is None:
         fuzzy_map = load_shipped("paper-table2" if mode == "lookup" else "hdfsmc-table1")
     description = f"{mode}: {getattr(fuzzy_map, 'name', '') or 'fuzzy map'}"
-    if config.tuning not in TUNINGS:
-        raise ValueError(f"unknown tuning '{config.tuning}'; expected one of: {', '.join(TUNINGS)}")
-    overrides = TUNINGS[config.tuning]
+    overrides, label = _preset(config.tuning)
     gains = {key: overrides.get(key, PAPER_GAINS[key]) for key in ("kp", "ki", "gs", "gds", "gu")}
+    from .tuning import _per_instance, _set_instance_gains  # (tuning imports this module)
+
+    arrays = _per_instance(gains, overrides, size)
     channels = [
         FuzzySlidingModeController(
             fuzzy_map,
             mode=mode,
             kp=gains["kp"][k],
             ki=gains["ki"][k],
-            gs=gains["gs"][k],
-            gds=gains["gds"][k],
-            gu=gains["gu"][k],
+            gs=gains["gs"][k] if arrays is None else float(gains["gs"][k][0]),
+            gds=gains["gds"][k] if arrays is None else float(gains["gds"][k][0]),
+            gu=gains["gu"][k] if arrays is None else float(gains["gu"][k][0]),
             derivative=overrides.get("derivative", "difference"),
-            time_constant=overrides.get("time_constant", 0.0),
+            time_constant=overrides.get("time_constant", 0.0) if arrays is None else float(arrays[0]),
             error_filter=overrides.get("error_filter", 0.0),
             size=size,
         )
         for k in range(2)
     ]
-    if config.tuning != "paper":
-        description += f", tuning {config.tuning}"
+    if arrays is not None:
+        _set_instance_gains(channels, gains, arrays)
+    if label != "paper":
+        description += f", tuning {label}"
     # The controller knows the nominal robot (b̃ and the measured velocities use it).
     combine = _combination(config.mapping or overrides.get("mapping", "sign"), nominal.b_tilde_coupling(gains["kp"]))
     if config.controller == "hdfsmc":
@@ -496,6 +509,15 @@ def _lower_level(config: ScenarioConfig, nominal: RobotParameters, size: int | N
     if config.controller == "smc":
         return BoundaryLayerSMC(saturation=scenario.saturation, size=size), "SMC, boundary layer"
     raise ValueError(f"controller must be 'hdfsmc', 'pi' or 'smc', but got {config.controller!r}")
+
+
+def _preset(tuning: str | Mapping[str, Any]) -> tuple[Mapping[str, Any], str]:
+    """The overrides of a tuning (a name of :data:`TUNINGS`, or a preset's own mapping) and its label."""
+    if not isinstance(tuning, str):  # a preset of one's own (a tuned one: fuzzyslide.ddmr.tuning)
+        return tuning, str(tuning.get("name", "custom"))
+    if tuning not in TUNINGS:
+        raise ValueError(f"unknown tuning '{tuning}'; expected one of: {', '.join(TUNINGS)}")
+    return TUNINGS[tuning], tuning
 
 
 def _combination(chosen: str, coupling: Any) -> Any:

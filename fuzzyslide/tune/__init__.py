@@ -33,6 +33,10 @@ The parametrization keeps by construction what a designer relies on, with box bo
   symmetric.  For a rule base whose rules are mirror images of one another (a skew-symmetric
   table) and ranges centred on 0, the surface then stays odd: ``u(-s, -ds) = -u(s, ds)``.
 
+A controller's gains are tuned in closed loop by :func:`tune_controller`
+(:mod:`~fuzzyslide.tune.closed_loop`): differential evolution over named, bounded parameters with a
+vectorized cost, one call (one batch simulation) per generation.
+
 Takagi–Sugeno consequent coefficients are not fitted: fuzzyslide has no Takagi–Sugeno
 systems yet, and ``tune="consequents"`` says so.
 
@@ -58,9 +62,19 @@ True
 
 from __future__ import annotations
 
+from .closed_loop import PopulationCost, TuningResult, tune_controller
 from .data import read_data
 from .fitting import GROUPS, fit
 from .parameters import MAX_WIDTH
 from .report import FitResult
 
-__all__ = ["GROUPS", "MAX_WIDTH", "FitResult", "fit", "read_data"]
+__all__ = [
+    "GROUPS",
+    "MAX_WIDTH",
+    "FitResult",
+    "PopulationCost",
+    "TuningResult",
+    "fit",
+    "read_data",
+    "tune_controller",
+]
