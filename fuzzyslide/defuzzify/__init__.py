@@ -5,22 +5,22 @@ samples (``linspace:N``, ``midpoint:N``), exact polynomial pieces, and adaptive
 quadrature panels.  A row whose set is empty gives NaN here; the engine replaces it
 by the output's default.
 
-=======================  ===========================================================
-key                      value
-=======================  ===========================================================
-``centroid``             ``∫ x f / ∫ f`` (centre of gravity)
-``bisector``             the x that splits the area in two halves
-``mean_of_maximum``      mean of the set where f is largest (``mom``)
-``smallest_of_maximum``  smallest x where f is largest (``som``)
-``largest_of_maximum``   largest x where f is largest (``lom``)
-``smallest_magnitude_    the x of smallest ``|x|`` where f is largest (MATLAB's
-of_maximum``             ``som``)
-``largest_magnitude_     the x of largest ``|x|`` where f is largest (MATLAB's
-of_maximum``             ``lom``)
-``weighted_average``     ``Σ w_r c_r / Σ w_r`` over rules: activation times the centre
-                         of the rule's output term (the centre-average defuzzifier of
-                         the paper's eq. 17); needs no integration
-=======================  ===========================================================
+=================================  =========================================================
+key                                value
+=================================  =========================================================
+``centroid``                       ``∫ x f / ∫ f`` (centre of gravity)
+``bisector``                       the x that splits the area in two halves
+``mean_of_maximum``                mean of the set where f is largest (``mom``)
+``smallest_of_maximum``            smallest x where f is largest (``som``)
+``largest_of_maximum``             largest x where f is largest (``lom``)
+``smallest_magnitude_of_maximum``  the x of smallest ``|x|`` where f is largest (MATLAB's
+                                   ``som``)
+``largest_magnitude_of_maximum``   the x of largest ``|x|`` where f is largest (MATLAB's
+                                   ``lom``)
+``weighted_average``               ``Σ w_r c_r / Σ w_r`` over rules: activation times the
+                                   centre of the rule's output term (the centre-average
+                                   defuzzifier of the paper's eq. 17); needs no integration
+=================================  =========================================================
 
 On samples, ``bisector`` follows the peer whose scheme it is: MATLAB's (the first
 sample where the running sum reaches half) for ``linspace``, fuzzylite's (the mean of
