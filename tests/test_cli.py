@@ -48,6 +48,7 @@ def test_usage_errors_and_help(capsys: pytest.CaptureFixture[str]) -> None:
     assert "demo" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_module_entry_point() -> None:
     result = subprocess.run(
         [sys.executable, "-m", "fuzzyslide", "--version"], capture_output=True, text=True, check=False

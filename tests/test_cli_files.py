@@ -246,6 +246,7 @@ MALFORMED: list[tuple[str, str, str, list[str]]] = [
 
 
 @pytest.mark.parametrize(("case", "name", "text", "fragments"), MALFORMED, ids=[m[0] for m in MALFORMED])
+@pytest.mark.slow
 def test_malformed_files_give_one_clear_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], case: str, name: str, text: str, fragments: list[str]
 ) -> None:

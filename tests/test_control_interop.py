@@ -111,6 +111,7 @@ CONFIGURATIONS = [
 
 
 @pytest.mark.parametrize("options", CONFIGURATIONS)
+@pytest.mark.slow
 def test_the_system_is_the_controller_bit_for_bit(options: dict[str, Any]) -> None:
     """Its outputs are the controller's steps and its states the controller's state, from a reset."""
     ts = 1e-3

@@ -112,6 +112,7 @@ def test_the_moved_limits_are_importable_from_the_cli_as_before() -> None:
         fuzzyslide.cli.MAX_ROBOTS  # noqa: B018
 
 
+@pytest.mark.slow
 def test_building_the_parser_does_not_import_the_simulation() -> None:
     """``fuzzyslide show`` starts as fast as before the registry: the ddmr modules load when ddmr runs."""
     import subprocess

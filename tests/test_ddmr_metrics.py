@@ -36,6 +36,7 @@ def test_the_metrics_are_measured_on_the_run_s_series() -> None:
     assert {key + "_after_0.2s" for key in WINDOWED_METRICS} <= set(metrics)
 
 
+@pytest.mark.slow
 def test_a_batch_reports_arrays_and_nan_for_its_diverged_robots() -> None:
     r = run_scenario("nominal", duration=0.2, initial_poses=np.array([[-1.0, -2.0, 0.0], [-1.0, -2.0, 0.5]]))
     r.state[r.t >= 0.15, 1, 0] = 1e10  # the second robot sent away in the window

@@ -34,6 +34,7 @@ the order of additions (rounding, amplified over 200 steps of a stiff-ish wheel 
 
 
 @pytest.mark.parametrize("robots", [None, 3])
+@pytest.mark.slow
 def test_robot_plant_propagator_equals_generic_rk4_on_the_dynamics(robots) -> None:  # type: ignore[no-untyped-def]
     """The float (one robot) and array (N robots) propagators against simulate's RK4 on the
     public dynamics, with eq. (23), the ΔG2 option and a torque pulse; the reference position
@@ -80,6 +81,7 @@ def test_equal_wheel_speeds_keep_the_heading() -> None:
     np.testing.assert_allclose(state[-1, :2], [v * 2.0 * math.cos(0.3), v * 2.0 * math.sin(0.3)], atol=RK4)
 
 
+@pytest.mark.slow
 def test_opposite_wheel_speeds_turn_on_the_spot() -> None:
     result = _roll(FRICTIONLESS, (1.5, -1.5))
     np.testing.assert_allclose(result.x[:, :2], 0.0, atol=RK4)

@@ -191,6 +191,7 @@ def test_batch_equals_scalar_loop(system: MamdaniSystem, points: list[tuple[floa
 
 
 @given(two_input_systems(), st.floats(-1, 1), st.floats(-1, 1), st.floats(-50, 50))
+@pytest.mark.slow
 def test_centroid_in_universe_and_shift_equivariant(system: MamdaniSystem, px: float, py: float, shift: float) -> None:
     value = float(system.evaluate({"x": px, "y": py})["z"])
     if math.isnan(value):
@@ -210,6 +211,7 @@ def test_centroid_in_universe_and_shift_equivariant(system: MamdaniSystem, px: f
 
 
 @given(two_input_systems(aggregation="maximum", implication="minimum"), st.floats(-1, 1), st.floats(-1, 1))
+@pytest.mark.slow
 def test_exact_agrees_with_fine_midpoint_on_random_systems(system: MamdaniSystem, px: float, py: float) -> None:
     exact = float(system.evaluate({"x": px, "y": py})["z"])
     fine = float(system.evaluate({"x": px, "y": py}, integration="midpoint:100000")["z"])
@@ -267,6 +269,7 @@ def test_several_outputs_and_several_consequents() -> None:
 
 
 @given(two_input_systems())
+@pytest.mark.slow
 def test_pickle_round_trip_rebuilds_the_same_system(system: MamdaniSystem) -> None:
     """Systems cross process boundaries (Monte-Carlo workers) by definition: same settings, same outputs."""
     import pickle
@@ -342,6 +345,7 @@ LEVELS = st.sampled_from([0.0, 1.0, 0.5]) | st.floats(1e-300, 1.0)
     st.lists(piecewise_terms(), min_size=1, max_size=6),
     st.data(),
 )
+@pytest.mark.slow
 def test_staircase_totals_equal_the_sorted_breakpoint_integration(
     terms: list[MembershipFunction], data: st.DataObject
 ) -> None:
@@ -395,6 +399,7 @@ _NOT_REAL = [
 
 @pytest.mark.parametrize("method", ["evaluate", "inference"])
 @pytest.mark.parametrize(("value", "found"), _NOT_REAL)
+@pytest.mark.slow
 def test_an_input_that_is_not_real_numbers_is_refused_naming_it(method: str, value: object, found: str) -> None:
     system = paper_system()
     with pytest.raises(EvaluationError, match="expected") as info:

@@ -638,6 +638,7 @@ def test_toml_fcl_toml_round_trip_keeps_the_system(system: MamdaniSystem) -> Non
 
 
 @given(two_input_systems())
+@pytest.mark.slow
 def test_clipping_inputs_are_written_exactly(system: MamdaniSystem) -> None:
     """fuzzyslide's default inputs clip; FCL's do not: the clipped curves are written, exact everywhere."""
     back = loads_fcl(dumps_fcl(system))
@@ -828,6 +829,7 @@ def test_fuzzyslide_reads_fuzzylites_fcl_as_pyfuzzylite_runs_its_fll() -> None:
 # ------------------------------------------------------------------------------------- command line
 
 
+@pytest.mark.slow
 def test_every_command_on_an_fcl_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     source = tmp_path / "tipper.fcl"
     source.write_text(JFUZZYLOGIC_TIPPER, encoding="utf-8")

@@ -659,6 +659,7 @@ def test_nan_values_of_a_lookup_read_back_from_csv_and_json(tmp_path: Path) -> N
         ("0", "--breakpoints-s: expected at least 2 breakpoints, but got 1"),
     ],
 )
+@pytest.mark.slow
 def test_compile_breakpoints_outside_the_range_or_not_increasing_are_refused(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], given: str, fragment: str
 ) -> None:

@@ -58,6 +58,7 @@ def test_native_round_trip(system: MamdaniSystem) -> None:
 
 
 @given(two_input_systems(implication="minimum", aggregation="maximum"))
+@pytest.mark.slow
 def test_fll_round_trip(system: MamdaniSystem) -> None:
     back = loads(dumps(loads_fll(dumps_fll(system))))
     _same_numbers(system, back)
@@ -65,6 +66,7 @@ def test_fll_round_trip(system: MamdaniSystem) -> None:
 
 
 @given(two_input_systems(implication="minimum", aggregation="maximum"))
+@pytest.mark.slow
 def test_fis_round_trip(system: MamdaniSystem) -> None:
     back = loads(dumps(loads_fis(dumps_fis(system))))
     _same_numbers(system, back)
@@ -153,6 +155,7 @@ def test_fis_reproduces_matlab_evalfis(service: float, food: float, tip: float) 
 
 
 @given(st.sampled_from(["toml", "fll", "fis"]), st.sampled_from(["toml", "fll", "fis"]))
+@pytest.mark.slow
 def test_save_load_any_pair_of_formats(first: str, second: str) -> None:
     import tempfile
 

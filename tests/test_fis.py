@@ -624,6 +624,7 @@ def _twins() -> list[Any]:
 
 
 @pytest.mark.parametrize("path", _twins(), ids=lambda p: p.name)
+@pytest.mark.slow
 def test_a_fuzzylite_export_reads_as_its_fll_twin(path: Path) -> None:
     """Same rules, terms, effective settings and outputs (bit for bit) from the .fis as from the .fll
     (whose agreement with pyfuzzylite and the .fld tables tests/test_files.py checks)."""

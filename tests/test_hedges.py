@@ -61,6 +61,7 @@ def test_the_registry_holds_the_documented_hedges_in_order() -> None:
 
 @pytest.mark.parametrize("key", BUILT_IN)
 @given(mu=degrees)
+@pytest.mark.slow
 def test_each_hedge_is_its_closed_form_element_wise_in_the_input_shape(key: str, mu: np.ndarray) -> None:
     result = np.asarray(HEDGES[key](mu))
     assert result.shape == mu.shape

@@ -428,6 +428,7 @@ def test_a_file_too_large_for_the_disk_quota_names_the_file(tmp_path: Path) -> N
     assert not out.exists() and _leftovers(tmp_path) == []
 
 
+@pytest.mark.slow
 def test_sigterm_during_a_write_removes_the_temporary_file(tmp_path: Path) -> None:
     target = tmp_path / "out.csv"
     target.write_text("old\n")

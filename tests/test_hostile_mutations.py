@@ -906,6 +906,7 @@ FIXED = [
 
 
 @pytest.mark.parametrize("case", FIXED, ids=[case.id for case in FIXED])
+@pytest.mark.slow
 def test_fixed_failures_stay_fixed(case: Fixed) -> None:
     """Each failure found here, unfiltered: the contract holds, and a refusal says what and where."""
     with unfiltered():

@@ -428,6 +428,7 @@ def _random_terms(rng: np.random.Generator) -> list[MembershipFunction]:
     return terms
 
 
+@pytest.mark.slow
 def test_staircase_totals_against_quad() -> None:
     rng = np.random.default_rng(2024)
     for _ in range(25):

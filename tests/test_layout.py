@@ -53,6 +53,7 @@ def test_every_library_module_has_a_test_module(path: Path) -> None:
 
 
 @pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(PACKAGE)))
+@pytest.mark.slow
 def test_modules_and_functions_are_of_a_readable_size(path: Path) -> None:
     text = path.read_text(encoding="utf-8")
     assert text.count("\n") <= MAX_MODULE_LINES, f"{path}: {text.count(chr(10))} lines"
@@ -76,6 +77,7 @@ def _type_checking_imports(tree: ast.Module) -> set[int]:
 
 
 @pytest.mark.parametrize("path", _modules(), ids=lambda p: str(p.relative_to(PACKAGE)))
+@pytest.mark.slow
 def test_no_module_imports_another_packages_private_names(path: Path) -> None:
     module = list(path.relative_to(ROOT).with_suffix("").parts)
     package = module[:-1]  # the package that holds the module (for __init__, the package itself)

@@ -57,6 +57,7 @@ def test_exact_at_the_nodes(grid: int | tuple[int, int] | None) -> None:
 
 
 @given(two_input_systems(), st.lists(st.tuples(st.floats(-1, 1), st.floats(-1, 1)), min_size=1, max_size=30))
+@pytest.mark.slow
 def test_bilinear_stays_within_its_cell(system, points) -> None:  # type: ignore[no-untyped-def]
     table = compile_lookup(system, grid=6)
     if np.isnan(table.values).any():

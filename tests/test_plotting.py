@@ -55,6 +55,7 @@ def test_rule_base_figures_are_readable(build: Any) -> None:
         _close(figure)
 
 
+@pytest.mark.slow
 def test_the_difference_map_is_readable_and_marks_its_maximum() -> None:
     x = np.linspace(-1.0, 1.0, 11)
     difference = np.abs(np.subtract.outer(x, x))

@@ -149,6 +149,7 @@ def test_a_synthetic_divergence_to_ten_to_the_ten_metres() -> None:
         _close(figure)
 
 
+@pytest.mark.slow
 def test_a_monte_carlo_study_counts_its_diverged_robots_and_leaves_them_out() -> None:
     finite = np.array([0.02, 0.05, 0.08])
     metrics = {

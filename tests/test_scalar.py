@@ -27,6 +27,7 @@ NORMAL_COORDINATE = st.floats(-1.3, 1.3).map(lambda v: 0.0 if abs(v) < 1e-300 el
 
 
 @given(conjunctive_systems(), st.lists(st.tuples(NORMAL_COORDINATE, NORMAL_COORDINATE), min_size=1, max_size=20))
+@pytest.mark.slow
 def test_scalar_fast_path_equals_the_vectorized_engine(
     system: MamdaniSystem, points: list[tuple[float, float]]
 ) -> None:

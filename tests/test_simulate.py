@@ -116,6 +116,7 @@ STIFF_RATE = 1e5
 
 
 @pytest.mark.parametrize("method", ["scipy:RK45", "scipy:DOP853", "scipy:Radau", "scipy:LSODA"])
+@pytest.mark.slow
 def test_scipy_methods_against_the_zero_order_hold_closed_form(method: str) -> None:
     # dx/dt = -a x + u under a proportional law u_k = K (1 - x_k): the exact sampled solution is
     # x_{k+1} = e^{-a T} x_k + (1 - e^{-a T}) u_k / a.

@@ -242,6 +242,7 @@ def test_every_eligible_path_agrees_with_the_dense_one_on_three_inputs(
 
 @settings(max_examples=10, deadline=None)
 @given(st.integers(0, 2**32 - 1))
+@pytest.mark.slow
 def test_the_cell_path_agrees_with_the_dense_one_on_large_batches(seed: int) -> None:
     for system in (TABLE1, THREE):
         points = np.random.default_rng(seed).uniform(-1.3, 1.3, (CELL_MIN_POINTS, len(system.inputs)))

@@ -301,6 +301,7 @@ def test_cli_fit_writes_an_editable_rule_base_with_a_header(
         ("s,ds,u\n0,0,0\n0.5,0.5,0.1\n", "2 data points but 15 parameters to fit"),
     ],
 )
+@pytest.mark.slow
 def test_cli_fit_refuses_bad_csvs(
     text: str, message: str, table_files: tuple[str, str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
