@@ -56,10 +56,6 @@ def _same_outputs(a: MamdaniSystem, b: MamdaniSystem) -> None:
 @given(matlab_systems())
 @pytest.mark.slow
 def test_write_read_gives_the_same_system(system: MamdaniSystem) -> None:
-    if system.settings["defuzzifier"] in ("smallest_of_maximum", "largest_of_maximum"):  # fuzzylite's, by value
-        with pytest.raises(FuzzySlideError, match=r"\(by value\) has no \.fis equivalent"):
-            dumps_fis(system)
-        return
     text = dumps_fis(system)
     back = loads_fis(text, integration="linspace:101")
     _same_outputs(system, back)

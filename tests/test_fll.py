@@ -55,12 +55,6 @@ def _same_outputs(a: MamdaniSystem, b: MamdaniSystem) -> None:
 @given(fll_systems())
 @pytest.mark.slow
 def test_write_read_gives_the_same_system(system: MamdaniSystem) -> None:
-    magnitude = {"smallest_magnitude_of_maximum", "largest_magnitude_of_maximum"}
-    used = {out.defuzzifier or system.settings["defuzzifier"] for out in system.outputs}
-    if used & magnitude:  # MATLAB's som/lom, drawn from every registered defuzzifier: FLL cannot hold them
-        with pytest.raises(FuzzySlideError, match="by magnitude\\) has no fuzzylite equivalent"):
-            dumps_fll(system)
-        return
     text = dumps_fll(system)
     back = loads_fll(text, integration=str(system.integration))
     _same_outputs(system, back)
